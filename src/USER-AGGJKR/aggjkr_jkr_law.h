@@ -1,0 +1,152 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-AGGJKR package for LAMMPS: JKR normal contact law of the
+   hierarchical-granular-pile model (Arakawa, Furuichi & Nishiura).
+
+   Stateless, header-only, no LAMMPS dependency: the pair style, the wall
+   fix, the computes and the unit tests all call these functions, so the
+   physics lives in exactly one place.
+
+   Notation (REFERENCE: JKR 1971; Wada et al. 2007; Arakawa et al. 2024):
+     delta  compression length (2r - d for a pair, r - d_wall for a wall)
+     x      a / a0, the reduced contact radius
+     s      delta / delta0, the reduced compression
+     delta/delta0 = 3 x^2 - 2 x^(1/2)
+     F_E/Fc       = 4 x^3 - 4 x^(3/2)      (positive = repulsive)
+------------------------------------------------------------------------- */
+
+#ifndef LMP_AGGJKR_JKR_LAW_H
+#define LMP_AGGJKR_JKR_LAW_H
+
+#include <cmath>
+
+namespace AggJKR {
+
+// (9/16)^(1/3): |delta_c| / delta0, where the contact breaks (the tangent
+// point of delta(a), Wada et al. 2007); not the force-controlled pull-off.
+constexpr double BREAK_RATIO = 0.8254818122236567;
+// x = a/a0 at the break point, 6^(-2/3): lower end of the stable branch
+constexpr double X_BREAK = 0.30285343213869;
+// G(x) at touch (s = 0, x = (2/3)^(2/3)); G is the antiderivative below
+constexpr double G_TOUCH = -0.698864371789039;
+constexpr double JKR_PI = 3.14159265358979323846;
+
+/* Effective modulus of two elastic bodies: 1/E* = (1-nu1^2)/E1 + (1-nu2^2)/E2.
+   A wall of the same material as the grain uses (E, nu) twice. */
+inline double reduced_modulus(double E1, double nu1, double E2, double nu2)
+{
+  return 1.0 / ((1.0 - nu1 * nu1) / E1 + (1.0 - nu2 * nu2) / E2);
+}
+
+/* Effective radius: r1 r2 / (r1 + r2); a flat wall is r2 -> infinity. */
+inline double reduced_radius(double r1, double r2) { return r1 * r2 / (r1 + r2); }
+
+/* Everything the force loop needs for one contact type, derived once. */
+struct Contact {
+  double a0;         // equilibrium contact radius
+  double delta0;     // equilibrium compression (F_E = 0)
+  double Fc;         // pull-off force 3 pi gamma R*
+  double delta_c;    // break compression, negative: -BREAK_RATIO delta0
+  double damping;    // C_D: F_D = C_D a d(delta)/dt
+};
+
+inline Contact make_contact(double Rstar, double Estar, double gamma, double damping)
+{
+  Contact c;
+  c.a0 = std::cbrt(9.0 * JKR_PI * gamma * Rstar * Rstar / Estar);
+  c.delta0 = c.a0 * c.a0 / (3.0 * Rstar);
+  c.Fc = 3.0 * JKR_PI * gamma * Rstar;
+  c.delta_c = -BREAK_RATIO * c.delta0;
+  c.damping = damping;
+  return c;
+}
+
+/* Reduced compression for a reduced contact radius (the defining relation). */
+inline double delta_ratio(double x) { return 3.0 * x * x - 2.0 * std::sqrt(x); }
+
+/* x = a/a0 on the stable branch (x >= 6^(-2/3)) for s = delta/delta0 >= -BREAK_RATIO.
+   Closed form: with y = sqrt(x), 3y^4 - 2y - s = 0. Ferrari's resolvent
+   m^3 + (s/3) m - 1/18 = 0 has one real root m > 0 whenever s >= -(9/16)^(1/3)
+   (its discriminant 1/1296 + s^3/729 vanishes exactly at the break point).
+   Cardano gives m = A + B, A = cbrt(1/36 + sqrt(disc)), AB = -s/9; we use
+   m = (1/18) / (A^2 - AB + B^2), which has no cancellation for large s.
+   Then u = sqrt(2m) and y = (u + sqrt(4/(3u) - u^2)) / 2 (the larger root).
+   No iteration; arguments of sqrt are clamped at 0 against round-off. */
+inline double contact_radius_ratio(double s)
+{
+  const double disc = 1.0 / 1296.0 + s * s * s / 729.0;
+  const double A = std::cbrt(1.0 / 36.0 + std::sqrt(disc > 0.0 ? disc : 0.0));
+  const double AB = -s / 9.0;
+  const double m = (1.0 / 18.0) / (A * A - AB + AB * AB / (A * A));
+  const double u = std::sqrt(2.0 * m);
+  const double w = 4.0 / (3.0 * u) - u * u;
+  const double y = 0.5 * (u + std::sqrt(w > 0.0 ? w : 0.0));
+  return y * y;
+}
+
+/* F_E / Fc at reduced contact radius x. */
+inline double force_ratio(double x)
+{
+  const double x32 = x * std::sqrt(x);
+  return 4.0 * x32 * (x32 - 1.0);
+}
+
+/* Work done on the contact from touch (s = 0, where the contact forms) to
+   x, in units of Fc delta0: U = integral of F_E d(delta) along the branch.
+   Antiderivative G(x) = 24/5 x^5 - 8 x^(7/2) + 2 x^2, so U = G(x) - G(touch).
+   U(delta0) = -0.5005 Fc delta0; U(delta_c) = +0.7728 Fc delta0 is what a
+   contact releases when it breaks. */
+inline double energy_ratio(double x)
+{
+  const double x2 = x * x;
+  const double x72 = x2 * x * std::sqrt(x);
+  return 4.8 * x2 * x2 * x - 8.0 * x72 + 2.0 * x2 - G_TOUCH;
+}
+
+/* Energy released when a contact breaks at delta_c, in Fc delta0. */
+inline double break_energy_ratio() { return energy_ratio(X_BREAK); }
+
+/* d F_E / d delta in units of Fc/delta0; at x = 1 it is 6/5. */
+inline double stiffness_ratio(double x)
+{
+  const double sx = std::sqrt(x);
+  return (12.0 * x * x - 6.0 * sx) / (6.0 * x - 1.0 / sx);
+}
+
+/* Contact state for one evaluation. */
+struct ContactForce {
+  double a;         // contact radius
+  double elastic;   // F_E, positive = repulsive
+  double damping;   // F_D = C_D a d(delta)/dt
+  double energy;    // U(delta), zero at touch
+};
+
+/* Force and energy of a contact that exists (delta >= delta_c). */
+inline ContactForce contact_force(const Contact &c, double delta, double delta_rate)
+{
+  ContactForce out;
+  const double x = contact_radius_ratio(delta / c.delta0);
+  out.a = x * c.a0;
+  out.elastic = c.Fc * force_ratio(x);
+  out.damping = c.damping * out.a * delta_rate;
+  out.energy = c.Fc * c.delta0 * energy_ratio(x);
+  return out;
+}
+
+/* Hysteresis: a contact forms when the surfaces touch and breaks only below
+   delta_c. Returns the new contact state. */
+inline bool in_contact(const Contact &c, bool was_in_contact, double delta)
+{
+  return was_in_contact ? (delta >= c.delta_c) : (delta >= 0.0);
+}
+
+/* Oscillation period of a contact at equilibrium for reduced mass m_eff:
+   2 pi sqrt(m_eff / k0), k0 = 6 Fc / (5 delta0). */
+inline double contact_period(const Contact &c, double m_eff)
+{
+  const double k0 = 1.2 * c.Fc / c.delta0;
+  return 2.0 * JKR_PI * std::sqrt(m_eff / k0);
+}
+
+}    // namespace AggJKR
+
+#endif

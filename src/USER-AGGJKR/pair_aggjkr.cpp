@@ -1,0 +1,653 @@
+/* ----------------------------------------------------------------------
+   USER-AGGJKR package for LAMMPS
+
+   pair_style aggjkr: JKR grains with contact hysteresis and damping,
+   after Arakawa, Furuichi & Nishiura (hierarchical granular piles).
+------------------------------------------------------------------------- */
+
+#include "pair_aggjkr.h"
+
+#include "aggjkr_compat.h"
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_aggjkr_stats.h"
+#include "fix_dummy.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "potential_file_reader.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+using AggJKR::Contact;
+
+static const char HISTORY_ID[] = "NEIGH_HISTORY_AGGJKR";
+static const char HISTORY_DUMMY_ID[] = "NEIGH_HISTORY_AGGJKR_DUMMY";
+static const char STATS_ID[] = "AGGJKR_STATS";
+// values per pair in fix NEIGH_HISTORY besides its contact flag: none is
+// needed, but 29Sep2021 fails with zero ("Neighbor history overflow")
+static constexpr int HISTORY_VALUES = 1;
+static constexpr double BIG = 1.0e300;
+
+/* ---------------------------------------------------------------------- */
+
+PairAggJKR::PairAggJKR(LAMMPS *lmp) : Pair(lmp)
+{
+  single_enable = 1;
+  no_virial_fdotr_compute = 1;
+  restartinfo = 1;
+  writedata = 1;
+  finitecutflag = 1;
+  // contacts persist beyond touch (down to delta_c < 0): fix NEIGH_HISTORY
+  // must keep the state of pairs that no longer overlap geometrically
+  beyond_contact = 1;
+
+  nextra = NSTATS;
+  pvector = new double[NSTATS];
+  for (int k = 0; k < NSTATS; k++) pvector[k] = 0.0;
+  single_extra = 5;
+  svector = new double[single_extra];
+
+  pairmat = nullptr;
+  estar = gamma_ij = damping_ij = nullptr;
+  explicit_coeff = fixed_flag = nullptr;
+  fixed_contact = nullptr;
+  type_rmin = type_rmax = type_mmin = nullptr;
+  last_dissipation_step = -1;
+
+  // placeholders keep the fix order of the input script (as pair granular)
+  fix_history = nullptr;
+  fix_dummy = dynamic_cast<FixDummy *>(
+      modify->add_fix(std::string(HISTORY_DUMMY_ID) + " all DUMMY"));
+  fix_stats = nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairAggJKR::~PairAggJKR()
+{
+  delete[] pvector;
+  delete[] svector;
+  if (modify->find_fix(HISTORY_ID) >= 0) modify->delete_fix(HISTORY_ID);
+  if (modify->find_fix(HISTORY_DUMMY_ID) >= 0) modify->delete_fix(HISTORY_DUMMY_ID);
+  if (modify->find_fix(STATS_ID) >= 0) modify->delete_fix(STATS_ID);
+
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->sfree(pairmat);
+    memory->destroy(estar);
+    memory->destroy(gamma_ij);
+    memory->destroy(damping_ij);
+    memory->destroy(explicit_coeff);
+    memory->destroy(fixed_flag);
+    memory->sfree(fixed_contact);
+    delete[] type_rmin;
+    delete[] type_rmax;
+    delete[] type_mmin;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairAggJKR::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  pairmat = (Material **) memory->smalloc(n * sizeof(Material *), "pair:pairmat");
+  fixed_contact = (Contact **) memory->smalloc(n * sizeof(Contact *), "pair:fixed_contact");
+  Material *mblock = (Material *) memory->smalloc(n * n * sizeof(Material), "pair:pairmat");
+  Contact *cblock = (Contact *) memory->smalloc(n * n * sizeof(Contact), "pair:fixed_contact");
+  for (int i = 0; i < n; i++) {
+    pairmat[i] = mblock + i * n;
+    fixed_contact[i] = cblock + i * n;
+  }
+  memory->create(estar, n, n, "pair:estar");
+  memory->create(gamma_ij, n, n, "pair:gamma");
+  memory->create(damping_ij, n, n, "pair:damping");
+  memory->create(explicit_coeff, n, n, "pair:explicit_coeff");
+  memory->create(fixed_flag, n, n, "pair:fixed_flag");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      setflag[i][j] = explicit_coeff[i][j] = fixed_flag[i][j] = 0;
+      estar[i][j] = gamma_ij[i][j] = damping_ij[i][j] = 0.0;
+      pairmat[i][j] = Material{0.0, 0.0, 0.0, 0.0};
+    }
+  type_rmin = new double[n];
+  type_rmax = new double[n];
+  type_mmin = new double[n];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairAggJKR::settings(int narg, char **arg)
+{
+  if (narg != 0)
+    error->all(FLERR, "Illegal pair_style aggjkr command: it takes no arguments, got '{}'",
+               arg[0]);
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J E nu gamma C_D
+   pair_coeff * * FILE mat1 mat2 ... (one material name per atom type)
+------------------------------------------------------------------------- */
+
+void PairAggJKR::coeff(int narg, char **arg)
+{
+  if (!allocated) allocate();
+  const int ntypes = atom->ntypes;
+
+  if (narg == 6 && utils::is_double(arg[2])) {
+    int ilo, ihi, jlo, jhi;
+    utils::bounds(FLERR, arg[0], 1, ntypes, ilo, ihi, error);
+    utils::bounds(FLERR, arg[1], 1, ntypes, jlo, jhi, error);
+    Material m;
+    m.E = utils::numeric(FLERR, arg[2], false, lmp);
+    m.nu = utils::numeric(FLERR, arg[3], false, lmp);
+    m.gamma = utils::numeric(FLERR, arg[4], false, lmp);
+    m.damping = utils::numeric(FLERR, arg[5], false, lmp);
+    int count = 0;
+    for (int i = ilo; i <= ihi; i++)
+      for (int j = MAX(jlo, i); j <= jhi; j++) {
+        set_pair(i, j, m);
+        count++;
+      }
+    if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients: no type pair matched");
+    return;
+  }
+
+  if (narg >= 3 && !utils::is_double(arg[2])) {
+    if (narg != 3 + ntypes)
+      error->all(FLERR,
+                 "pair_coeff * * FILE needs one material name per atom type: expected {} "
+                 "names, got {}",
+                 ntypes, narg - 3);
+    if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
+      error->all(FLERR, "pair_coeff with a material file must use '* *', not '{} {}'", arg[0],
+                 arg[1]);
+    Material *mat = new Material[ntypes + 1];
+    int *found = new int[ntypes + 1];
+    read_material_file(arg[2], narg - 3, &arg[3], mat, found);
+    for (int i = 1; i <= ntypes; i++) {
+      if (!found[i])
+        error->all(FLERR, "Material '{}' for atom type {} not found in file {}; check the name "
+                   "or add a line 'name E nu gamma C_D' to the file", arg[2 + i], i, arg[2]);
+    }
+    for (int i = 1; i <= ntypes; i++) set_pair(i, i, mat[i]);
+    // unlike types mix from their materials unless set explicitly later
+    for (int i = 1; i <= ntypes; i++)
+      for (int j = i + 1; j <= ntypes; j++) {
+        explicit_coeff[i][j] = 0;
+        setflag[i][j] = 1;
+      }
+    delete[] mat;
+    delete[] found;
+    return;
+  }
+
+  error->all(FLERR,
+             "Incorrect args for pair coefficients: use 'pair_coeff I J E nu gamma C_D' or "
+             "'pair_coeff * * FILE material1 ... materialN' (one name per atom type)");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairAggJKR::set_pair(int i, int j, const Material &m)
+{
+  if (m.E <= 0.0)
+    error->all(FLERR, "pair aggjkr: Young's modulus E = {} must be > 0 (types {} {})", m.E, i, j);
+  if (m.nu <= -1.0 || m.nu >= 0.5)
+    error->all(FLERR, "pair aggjkr: Poisson ratio nu = {} must lie in (-1, 0.5) (types {} {})",
+               m.nu, i, j);
+  if (m.gamma < 0.0)
+    error->all(FLERR, "pair aggjkr: surface energy gamma = {} must be >= 0 (types {} {})", m.gamma,
+               i, j);
+  if (m.damping < 0.0)
+    error->all(FLERR, "pair aggjkr: damping coefficient C_D = {} must be >= 0 (types {} {})",
+               m.damping, i, j);
+  pairmat[i][j] = pairmat[j][i] = m;
+  explicit_coeff[i][j] = explicit_coeff[j][i] = 1;
+  setflag[i][j] = 1;
+}
+
+/* ----------------------------------------------------------------------
+   a contact of types i and j: explicit coefficients describe both bodies
+   as that material; otherwise each type's own material (pair_coeff I I)
+   with 1/E* summed and geometric means for gamma and C_D
+------------------------------------------------------------------------- */
+
+void PairAggJKR::mix_pair(int i, int j)
+{
+  if (explicit_coeff[i][j]) {
+    const Material &m = pairmat[i][j];
+    estar[i][j] = AggJKR::reduced_modulus(m.E, m.nu, m.E, m.nu);
+    gamma_ij[i][j] = m.gamma;
+    damping_ij[i][j] = m.damping;
+  } else {
+    if (!explicit_coeff[i][i] || !explicit_coeff[j][j])
+      error->all(FLERR,
+                 "pair aggjkr: coefficients for types {} {} are not set and cannot be mixed: "
+                 "set pair_coeff {} {} and {} {}, or {} {} directly",
+                 i, j, i, i, j, j, i, j);
+    const Material &a = pairmat[i][i], &b = pairmat[j][j];
+    estar[i][j] = AggJKR::reduced_modulus(a.E, a.nu, b.E, b.nu);
+    gamma_ij[i][j] = sqrt(a.gamma * b.gamma);
+    damping_ij[i][j] = sqrt(a.damping * b.damping);
+  }
+  estar[j][i] = estar[i][j];
+  gamma_ij[j][i] = gamma_ij[i][j];
+  damping_ij[j][i] = damping_ij[i][j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairAggJKR::read_material_file(const std::string &file, int nnames, char **names,
+                                    Material *mat, int *found)
+{
+  const int ntypes = atom->ntypes;
+  for (int i = 0; i <= ntypes; i++) {
+    found[i] = 0;
+    mat[i] = Material{0.0, 0.0, 0.0, 0.0};
+  }
+
+  // rank 0 reads the file (units checked against its UNITS: tag)
+  if (comm->me == 0) {
+    PotentialFileReader reader(lmp, file, "aggjkr material");
+    char *line;
+    while ((line = reader.next_line(5))) {
+      ValueTokenizer values(line);
+      const std::string name = values.next_string();
+      Material m;
+      m.E = values.next_double();
+      m.nu = values.next_double();
+      m.gamma = values.next_double();
+      m.damping = values.next_double();
+      for (int k = 0; k < nnames; k++)
+        if (name == names[k]) {
+          mat[k + 1] = m;
+          found[k + 1] = 1;
+        }
+    }
+  }
+  MPI_Bcast(found, ntypes + 1, MPI_INT, 0, world);
+  MPI_Bcast(mat, 4 * (ntypes + 1), MPI_DOUBLE, 0, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairAggJKR::init_style()
+{
+  if (!atom->radius_flag || !atom->rmass_flag)
+    error->all(FLERR, "Pair style aggjkr needs per-atom radius and mass: use 'atom_style sphere'");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR,
+               "Pair style aggjkr needs ghost-atom velocities for its damping: add "
+               "'comm_modify vel yes' to the input");
+
+  AggJKRCompat::request_half_history_list(neighbor, this, instance_me);
+
+  // the contact-state fix replaces its placeholder so fix order stays put
+  if (fix_history == nullptr) {
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
+        HISTORY_DUMMY_ID, std::string(HISTORY_ID) + " all NEIGH_HISTORY " +
+        std::to_string(HISTORY_VALUES), 1));
+    fix_history->pair = this;
+    fix_dummy = nullptr;
+  } else {
+    int ifix = modify->find_fix(HISTORY_ID);
+    if (ifix < 0) error->all(FLERR, "Pair aggjkr lost its fix {}", HISTORY_ID);
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->fix[ifix]);
+  }
+  // created here, not in the constructor: read_restart makes the pair before
+  // it reads the fixes' global state, which add_fix() hands to the new fix
+  int ifix = modify->find_fix(STATS_ID);
+  if (ifix < 0)
+    fix_stats = static_cast<FixAggJKRStats *>(
+        modify->add_fix(std::string(STATS_ID) + " all AGGJKR_STATS"));
+  else
+    fix_stats = static_cast<FixAggJKRStats *>(modify->fix[ifix]);
+
+  // per-type radius range and lightest grain: cutoffs, cached constants,
+  // and the timestep check
+  const int ntypes = atom->ntypes;
+  double *rmin = new double[ntypes + 1], *rmax = new double[ntypes + 1];
+  double *mmin = new double[ntypes + 1];
+  for (int i = 0; i <= ntypes; i++) {
+    rmin[i] = mmin[i] = BIG;
+    rmax[i] = 0.0;
+  }
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = atom->type[i];
+    rmin[t] = MIN(rmin[t], atom->radius[i]);
+    rmax[t] = MAX(rmax[t], atom->radius[i]);
+    mmin[t] = MIN(mmin[t], atom->rmass[i]);
+  }
+  MPI_Allreduce(rmin, type_rmin, ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(rmax, type_rmax, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(mmin, type_mmin, ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
+  delete[] rmin;
+  delete[] rmax;
+  delete[] mmin;
+}
+
+/* ---------------------------------------------------------------------- */
+
+Contact PairAggJKR::pair_contact(int itype, int jtype, double radi, double radj) const
+{
+  return AggJKR::make_contact(AggJKR::reduced_radius(radi, radj), estar[itype][jtype],
+                              gamma_ij[itype][jtype], damping_ij[itype][jtype]);
+}
+
+/* ----------------------------------------------------------------------
+   cutoff covers the largest grains of both types plus the break distance
+------------------------------------------------------------------------- */
+
+double PairAggJKR::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) {
+    if (!explicit_coeff[i][i] || !explicit_coeff[j][j])
+      error->all(FLERR, "All pair coeffs are not set: pair aggjkr needs pair_coeff {} {}", i, j);
+  }
+  mix_pair(i, j);
+
+  const bool present = type_rmax[i] > 0.0 && type_rmax[j] > 0.0;
+  fixed_flag[i][j] = fixed_flag[j][i] =
+      present && type_rmin[i] == type_rmax[i] && type_rmin[j] == type_rmax[j];
+  if (present) {
+    fixed_contact[i][j] = fixed_contact[j][i] = pair_contact(i, j, type_rmax[i], type_rmax[j]);
+  }
+
+  double cut = 0.0;
+  if (present) {
+    // delta0 grows with R*: the largest grains set the largest break distance
+    const Contact c = pair_contact(i, j, type_rmax[i], type_rmax[j]);
+    cut = type_rmax[i] + type_rmax[j] - c.delta_c;
+  }
+  // the last pair Pair::init() visits: all type pairs are mixed by now
+  if (i == atom->ntypes && j == atom->ntypes) check_timestep();
+  return cut;
+}
+
+/* ----------------------------------------------------------------------
+   warn when dt resolves the stiffest equilibrium contact poorly
+------------------------------------------------------------------------- */
+
+void PairAggJKR::check_timestep()
+{
+  const int ntypes = atom->ntypes;
+  double period = BIG;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      if (type_rmax[i] <= 0.0 || type_rmax[j] <= 0.0 || estar[i][j] <= 0.0) continue;
+      const Contact c = pair_contact(i, j, type_rmin[i], type_rmin[j]);
+      const double meff = type_mmin[i] * type_mmin[j] / (type_mmin[i] + type_mmin[j]);
+      period = MIN(period, AggJKR::contact_period(c, meff));
+    }
+  if (period == BIG) return;
+  // 30 steps per period keeps the contact oscillation resolved
+  if (update->dt > period / 30.0 && comm->me == 0) {
+    error->warning(FLERR,
+                   "pair aggjkr: timestep {:.4g} is above the stability estimate of the "
+                   "stiffest contact (period {:.4g}); use a timestep of {:.3g} or less",
+                   update->dt, period, period / 50.0);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairAggJKR::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+
+  const double ebreak = AggJKR::break_energy_ratio();
+  double ncontact = 0.0, nformed = 0.0, nbroken = 0.0, power = 0.0, elost = 0.0;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
+    const double radi = radius[i];
+    const int itype = type[i];
+    const int *jlist = firstneigh[i];
+    int *touch = firsttouch[i];
+    const int jnum = numneigh[i];
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0;
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = xi - x[j][0];
+      const double dy = yi - x[j][1];
+      const double dz = zi - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double radsum = radi + radius[j];
+      // a pair counts once over all ranks: half on each rank with newton off
+      const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+
+      if (!touch[jj]) {
+        if (rsq > radsum * radsum) continue;    // not touched yet: no force
+        touch[jj] = 1;
+        nformed += share;
+      }
+
+      const int jtype = type[j];
+      const Contact c = fixed_flag[itype][jtype] ? fixed_contact[itype][jtype]
+                                                 : pair_contact(itype, jtype, radi, radius[j]);
+      const double r = sqrt(rsq);
+      const double delta = radsum - r;
+      if (delta < c.delta_c) {    // past the tangent point: the contact snaps
+        touch[jj] = 0;
+        nbroken += share;
+        elost += share * ebreak * c.Fc * c.delta0;
+        continue;
+      }
+
+      const double rinv = 1.0 / r;
+      // d(delta)/dt = -(v_i - v_j) . n, n = (x_i - x_j)/r
+      const double delta_rate =
+          -((vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz) * rinv;
+      const double xr = AggJKR::contact_radius_ratio(delta / c.delta0);
+      const double a = xr * c.a0;
+      const double fdamp = c.damping * a * delta_rate;
+      const double fpair = (c.Fc * AggJKR::force_ratio(xr) + fdamp) * rinv;
+
+      fxi += dx * fpair;
+      fyi += dy * fpair;
+      fzi += dz * fpair;
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= dx * fpair;
+        f[j][1] -= dy * fpair;
+        f[j][2] -= dz * fpair;
+      }
+      ncontact += share;
+      power += share * fdamp * delta_rate;
+
+      if (evflag) {
+        const double evdwl = eflag ? c.Fc * c.delta0 * AggJKR::energy_ratio(xr) : 0.0;
+        ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, dx, dy, dz);
+      }
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
+  }
+
+  // running totals; damping work counts once per step (not again in setup
+  // of a following run at the same step)
+  double *totals = fix_stats->totals;
+  totals[FixAggJKRStats::FORMED] += nformed;
+  totals[FixAggJKRStats::BROKEN] += nbroken;
+  totals[FixAggJKRStats::BREAK_ENERGY] += elost;
+  if (update->ntimestep > last_dissipation_step) {
+    if (last_dissipation_step >= 0 || update->ntimestep > update->beginstep)
+      totals[FixAggJKRStats::DAMPING_ENERGY] += power * update->dt;
+    last_dissipation_step = update->ntimestep;
+  }
+  pvector[CONTACTS] = ncontact;
+  pvector[FORMED] = totals[FixAggJKRStats::FORMED];
+  pvector[BROKEN] = totals[FixAggJKRStats::BROKEN];
+  pvector[DAMPING_ENERGY] = totals[FixAggJKRStats::DAMPING_ENERGY];
+  pvector[BREAK_ENERGY] = totals[FixAggJKRStats::BREAK_ENERGY];
+
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   neighbor index of j in i's list, -1 if j is not a neighbor of i
+------------------------------------------------------------------------- */
+
+int PairAggJKR::find_touch(int i, int j) const
+{
+  if (!list || !fix_history || !fix_history->firstflag) return -1;
+  const int jnum = list->numneigh[i];
+  const int *jlist = list->firstneigh[i];
+  for (int jj = 0; jj < jnum; jj++)
+    if ((jlist[jj] & NEIGHMASK) == j) return fix_history->firstflag[i][jj];
+  return -1;
+}
+
+/* ----------------------------------------------------------------------
+   single pair (compute pair/local): force/r and energy, damping included.
+   svector: delta, contact radius, F_elastic, F_damping, in contact (0/1)
+------------------------------------------------------------------------- */
+
+double PairAggJKR::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
+                          double /*factor_lj*/, double &fforce)
+{
+  const double radi = atom->radius[i], radj = atom->radius[j];
+  const double radsum = radi + radj;
+  const double r = sqrt(rsq);
+  const double delta = radsum - r;
+  for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
+  svector[0] = delta;
+  fforce = 0.0;
+
+  // the pair may sit in either atom's list
+  int state = find_touch(i, j);
+  if (state < 0 && j < atom->nlocal) state = find_touch(j, i);
+  const Contact c = pair_contact(itype, jtype, radi, radj);
+  const bool was = (state > 0) || (state < 0 && delta >= 0.0);
+  if (!AggJKR::in_contact(c, was, delta)) return 0.0;
+
+  double **v = atom->v;
+  double **x = atom->x;
+  const double rinv = 1.0 / r;
+  const double delta_rate = -((v[i][0] - v[j][0]) * (x[i][0] - x[j][0]) +
+                              (v[i][1] - v[j][1]) * (x[i][1] - x[j][1]) +
+                              (v[i][2] - v[j][2]) * (x[i][2] - x[j][2])) *
+      rinv;
+  const AggJKR::ContactForce cf = AggJKR::contact_force(c, delta, delta_rate);
+  fforce = (cf.elastic + cf.damping) * rinv;
+  svector[1] = cf.a;
+  svector[2] = cf.elastic;
+  svector[3] = cf.damping;
+  svector[4] = 1.0;
+  return cf.energy;
+}
+
+/* ---------------------------------------------------------------------- */
+
+const PairAggJKR::Material *PairAggJKR::type_material(int itype) const
+{
+  if (!allocated || itype < 1 || itype > atom->ntypes || !explicit_coeff[itype][itype])
+    return nullptr;
+  return &pairmat[itype][itype];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairAggJKR::extract(const char *str, int &dim)
+{
+  dim = 2;
+  if (strcmp(str, "estar") == 0) return (void *) estar;
+  if (strcmp(str, "gamma") == 0) return (void *) gamma_ij;
+  if (strcmp(str, "damping") == 0) return (void *) damping_ij;
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairAggJKR::write_restart(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      fwrite(&explicit_coeff[i][j], sizeof(int), 1, fp);
+      fwrite(&pairmat[i][j], sizeof(Material), 1, fp);
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairAggJKR::read_restart(FILE *fp)
+{
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) {
+        utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &explicit_coeff[i][j], sizeof(int), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &pairmat[i][j], sizeof(Material), 1, fp, nullptr, error);
+      }
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      MPI_Bcast(&explicit_coeff[i][j], 1, MPI_INT, 0, world);
+      MPI_Bcast(&pairmat[i][j], 4, MPI_DOUBLE, 0, world);
+      pairmat[j][i] = pairmat[i][j];
+      explicit_coeff[j][i] = explicit_coeff[i][j];
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairAggJKR::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++) {
+    const Material &m = pairmat[i][i];
+    fprintf(fp, "%d %.15g %.15g %.15g %.15g\n", i, m.E, m.nu, m.gamma, m.damping);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairAggJKR::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (!explicit_coeff[i][j]) continue;
+      const Material &m = pairmat[i][j];
+      fprintf(fp, "%d %d %.15g %.15g %.15g %.15g\n", i, j, m.E, m.nu, m.gamma, m.damping);
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairAggJKR::memory_usage()
+{
+  const double n = atom->ntypes + 1;
+  return n * n * (sizeof(Material) + sizeof(Contact) + 3 * sizeof(double) + 4 * sizeof(int));
+}

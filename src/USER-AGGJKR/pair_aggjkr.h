@@ -1,0 +1,85 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-AGGJKR package for LAMMPS
+
+   pair_style aggjkr: frictionless JKR contacts between spherical grains
+   with contact hysteresis (forms at touch, breaks at delta_c) and viscous
+   damping C_D a d(delta)/dt. The contact law itself is aggjkr_jkr_law.h.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(aggjkr,PairAggJKR);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_AGGJKR_H
+#define LMP_PAIR_AGGJKR_H
+
+#include "aggjkr_jkr_law.h"
+#include "pair.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+class PairAggJKR : public Pair {
+ public:
+  // entries of the global vector (compute pair ID all pair aggjkr)
+  enum { CONTACTS, FORMED, BROKEN, DAMPING_ENERGY, BREAK_ENERGY, NSTATS };
+
+  // one grain material: what pair_coeff I I sets and fix wall/aggjkr reuses
+  struct Material {
+    double E, nu, gamma, damping;
+  };
+
+  PairAggJKR(class LAMMPS *);
+  ~PairAggJKR() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override {}
+  void read_restart_settings(FILE *) override {}
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  double memory_usage() override;
+  void *extract(const char *, int &) override;
+
+  // material of grain type itype (pair_coeff I I); nullptr if not set
+  const Material *type_material(int itype) const;
+  // pair contact state of local atom i with neighbor index jj (after a compute)
+  class FixNeighHistory *history_fix() const { return fix_history; }
+
+ protected:
+  Material **pairmat;     // per type pair: (E, nu, gamma, C_D) as given
+  double **estar;         // effective modulus per type pair
+  double **gamma_ij;      // surface energy per type pair
+  double **damping_ij;    // C_D per type pair
+  int **explicit_coeff;   // 1 if pair_coeff I J was given for this pair
+  // when both types are monodisperse, the contact constants per type pair
+  AggJKR::Contact **fixed_contact;
+  int **fixed_flag;
+  double *type_rmin, *type_rmax, *type_mmin;
+
+  class FixDummy *fix_dummy;
+  class FixNeighHistory *fix_history;
+  class FixAggJKRStats *fix_stats;
+  bigint last_dissipation_step;
+
+  void allocate();
+  void set_pair(int, int, const Material &);
+  void mix_pair(int, int);
+  void read_material_file(const std::string &, int, char **, Material *, int *);
+  AggJKR::Contact pair_contact(int, int, double, double) const;
+  void check_timestep();
+  int find_touch(int, int) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,41 @@
+# Tests: GoogleTest units, LAMMPS regression decks (label "regression"),
+# pytest tests through the LAMMPS Python module (label "python").
+find_package(GTest)
+if(NOT GTest_FOUND)
+  message(FATAL_ERROR "GoogleTest not found: apt-get install libgtest-dev")
+endif()
+
+add_executable(test_jkr_law unit/test_jkr_law.cpp)
+target_include_directories(test_jkr_law PRIVATE ${PROJECT_SOURCE_DIR}/src/USER-AGGJKR)
+target_link_libraries(test_jkr_law PRIVATE GTest::gtest GTest::gtest_main)
+add_test(NAME unit.jkr_law COMMAND test_jkr_law)
+set_tests_properties(unit.jkr_law PROPERTIES LABELS unit)
+
+find_program(MPIRUN NAMES mpirun mpiexec REQUIRED)
+set(run_deck "${CMAKE_CURRENT_SOURCE_DIR}/run-deck.sh")
+
+# aggjkr_deck(NAME deck.in [NP n] [VARS name value ...])
+function(aggjkr_deck name deck)
+  cmake_parse_arguments(D "" "NP" "VARS" ${ARGN})
+  if(NOT D_NP)
+    set(D_NP 1)
+  endif()
+  add_test(NAME regression.${name}
+    COMMAND sh ${run_deck} ${AGGJKR_LMP} ${D_NP} ${CMAKE_CURRENT_SOURCE_DIR}/regression/${deck}
+            ${CMAKE_CURRENT_BINARY_DIR}/work/${name} ${D_VARS})
+  set_tests_properties(regression.${name} PROPERTIES LABELS regression PROCESSORS ${D_NP}
+    ENVIRONMENT "AGGJKR_MPIRUN=${MPIRUN};AGGJKR_POTENTIALS=${PROJECT_SOURCE_DIR}/potentials")
+endfunction()
+
+include(regression/decks.cmake)
+
+# pytest, one ctest entry per file
+file(GLOB py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+foreach(t ${py_tests})
+  get_filename_component(n ${t} NAME_WE)
+  add_test(NAME python.${n}
+    COMMAND ${AGGJKR_PYTHON} -m pytest -q -p no:cacheprovider ${t}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python.${n} PROPERTIES LABELS python
+    ENVIRONMENT "PYTHONPATH=${AGGJKR_PYTHON_DIR};AGGJKR_LMP=${AGGJKR_LMP};AGGJKR_MPIRUN=${MPIRUN};AGGJKR_BIN=${AGGJKR_BIN_DIR};AGGJKR_ROOT=${PROJECT_SOURCE_DIR};AGGJKR_PLUGIN=$<TARGET_FILE:aggjkrplugin>;OMP_NUM_THREADS=1")
+endforeach()

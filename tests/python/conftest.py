@@ -1,0 +1,101 @@
+"""Shared helpers: LAMMPS instances through the Python module, and runs of
+the lmp binary (serial or mpirun -np 2) for comparisons."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+from aggjkr import jkr
+
+ROOT = os.environ.get("AGGJKR_ROOT", os.path.join(os.path.dirname(__file__), "..", ".."))
+POTENTIALS = os.path.join(ROOT, "potentials")
+ICE_FILE = os.path.join(POTENTIALS, "ice.aggjkr")
+LMP = os.environ.get("AGGJKR_LMP", "lmp")
+MPIRUN = os.environ.get("AGGJKR_MPIRUN", "mpirun")
+BIN = os.environ.get("AGGJKR_BIN", os.path.dirname(LMP))
+
+R_GRAIN = 1e-7
+MASS = 1000.0 * 4.0 / 3.0 * np.pi * R_GRAIN ** 3
+ICE_PAIR = jkr.Contact.pair(R_GRAIN, 7e9, 0.25, 0.1, 0.7168)
+ICE_WALL = jkr.Contact.wall(R_GRAIN, 7e9, 0.25, 0.1, 0.7168)
+
+
+def new_lammps(logfile="none"):
+    from lammps import lammps
+    return lammps(cmdargs=["-nocite", "-log", logfile, "-screen", "none"])
+
+
+@pytest.fixture
+def lmp():
+    inst = new_lammps()
+    yield inst
+    inst.close()
+
+
+TWO_GRAINS = """
+units si
+atom_style sphere
+atom_modify map array
+boundary p p p
+region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single 3e-7 0 0
+set type 1 diameter 2e-7
+set type 1 density 1000
+comm_modify vel yes
+timestep 1e-11
+neighbor 2e-8 bin
+neigh_modify delay 0 every 1 check yes
+"""
+
+
+def two_grains(lmp, pair="aggjkr", coeff=None):
+    lmp.commands_string(TWO_GRAINS)
+    lmp.command(f"pair_style {pair}")
+    lmp.command(coeff or f"pair_coeff * * {ICE_FILE} ice")
+    if pair == "aggjkr":
+        lmp.command("compute jkr all pair aggjkr")
+        lmp.command("thermo_style custom step pe ke c_jkr[1] c_jkr[2] c_jkr[3] c_jkr[4] c_jkr[5]")
+
+
+def place(lmp, s, contact=ICE_PAIR):
+    """Put grain 2 at compression s delta0 along x and evaluate forces."""
+    lmp.command(f"set atom 2 x {2 * R_GRAIN - s * contact.delta0:.17g}")
+    lmp.command("run 0")
+    return force_on(lmp, 2)[0]
+
+
+def jkr_stat(lmp, k, compute="jkr"):
+    """Entry k (1-based, as c_jkr[k]) of the pair's global vector."""
+    from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
+    return float(lmp.numpy.extract_compute(compute, LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR)[k - 1])
+
+
+def force_on(lmp, tag):
+    tags = lmp.numpy.extract_atom("id")
+    f = lmp.numpy.extract_atom("f")
+    return np.array(f[list(tags).index(tag)])
+
+
+def run_lmp(deck_text, workdir, np_ranks=1, args=()):
+    """Run the lmp binary on a deck; return (returncode, screen text)."""
+    deck = os.path.join(workdir, "in.deck")
+    with open(deck, "w") as f:
+        f.write(deck_text)
+    cmd = ["stdbuf", "-o0", LMP, "-nocite", "-in", deck, "-log", "log.lammps", *args]
+    if np_ranks > 1:
+        cmd = [MPIRUN, "-np", str(np_ranks), "--allow-run-as-root", "--oversubscribe"] + cmd
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    res = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, env=env)
+    return res.returncode, res.stdout + res.stderr
+
+
+def read_state(path):
+    """Rows of a write_dump custom file (id first), sorted by id."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
+    a = np.loadtxt(lines[start:], ndmin=2)
+    return a[np.argsort(a[:, 0])]

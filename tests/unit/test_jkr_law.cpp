@@ -1,0 +1,151 @@
+// Unit tests of the JKR contact law (src/USER-AGGJKR/aggjkr_jkr_law.h)
+// against the paper's Table 1 and the law's own analytic properties.
+#include "aggjkr_jkr_law.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace AggJKR;
+
+namespace {
+// ice, REFERENCE section 1 (SI)
+constexpr double r = 1.0e-7, E = 7.0e9, nu = 0.25, gamma_ice = 0.1, C_D = 0.7168;
+
+Contact pair_contact() { return make_contact(reduced_radius(r, r), reduced_modulus(E, nu, E, nu), gamma_ice, C_D); }
+Contact wall_contact() { return make_contact(r, reduced_modulus(E, nu, E, nu), gamma_ice, C_D); }
+
+// round to the digits Table 1 prints
+double digits(double v, int n) { const double p = std::pow(10.0, n); return std::round(v * p) / p; }
+
+// composite Simpson on delta along the branch
+double work(const Contact &c, double from, double to, int n)
+{
+  const double h = (to - from) / n;
+  auto F = [&](double d) { return c.Fc * force_ratio(contact_radius_ratio(d / c.delta0)); };
+  double s = F(from) + F(to);
+  for (int k = 1; k < n; k++) s += F(from + k * h) * ((k % 2) ? 4.0 : 2.0);
+  return s * h / 3.0;
+}
+}    // namespace
+
+TEST(JKRLaw, Table1ParticleParticle)
+{
+  const Contact c = pair_contact();
+  EXPECT_DOUBLE_EQ(digits(c.delta0 * 1e9, 3), 1.020);
+  EXPECT_DOUBLE_EQ(digits(c.a0 * 1e9, 2), 12.37);
+  EXPECT_DOUBLE_EQ(digits(c.Fc * 1e9, 2), 47.12);
+}
+
+TEST(JKRLaw, Table1ParticleWall)
+{
+  const Contact c = wall_contact();
+  EXPECT_DOUBLE_EQ(digits(c.delta0 * 1e9, 3), 1.286);
+  EXPECT_DOUBLE_EQ(digits(c.a0 * 1e9, 2), 19.64);
+  EXPECT_DOUBLE_EQ(digits(c.Fc * 1e9, 2), 94.25);
+}
+
+TEST(JKRLaw, ModulusIsHalfOfRigidWallModulus)
+{
+  // E* = E / (2 (1 - nu^2)) for two bodies of the same material
+  EXPECT_NEAR(reduced_modulus(E, nu, E, nu), E / (2.0 * (1.0 - nu * nu)), 1e-6);
+}
+
+TEST(JKRLaw, BreakConstants)
+{
+  EXPECT_NEAR(BREAK_RATIO, std::cbrt(9.0 / 16.0), 1e-15);
+  EXPECT_NEAR(X_BREAK, std::pow(6.0, -2.0 / 3.0), 1e-14);
+  // delta(x) at the tangent point is delta_c
+  EXPECT_NEAR(delta_ratio(X_BREAK), -BREAK_RATIO, 1e-14);
+  // G at touch: x = (2/3)^(2/3)
+  const double xt = std::pow(2.0 / 3.0, 2.0 / 3.0);
+  EXPECT_NEAR(energy_ratio(xt), 0.0, 1e-14);
+  EXPECT_NEAR(delta_ratio(xt), 0.0, 1e-15);
+}
+
+TEST(JKRLaw, RoundTripOverWholeBranch)
+{
+  // delta(a(delta)) = delta to 1e-12 relative (relative to delta0 near 0)
+  const int n = 400000;
+  double worst = 0.0;
+  for (int k = 0; k <= n; k++) {
+    const double s = -BREAK_RATIO + k * (100.0 + BREAK_RATIO) / n;
+    const double x = contact_radius_ratio(s);
+    ASSERT_GE(x, X_BREAK * (1.0 - 1e-12)) << "left the stable branch at s = " << s;
+    worst = std::fmax(worst, std::fabs(delta_ratio(x) - s) / std::fmax(std::fabs(s), 1.0));
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(JKRLaw, LargerRootIsTheStableBranch)
+{
+  // on the stable branch a grows with delta
+  double prev = 0.0;
+  for (double s = -BREAK_RATIO; s < 10.0; s += 0.01) {
+    const double x = contact_radius_ratio(s);
+    EXPECT_GT(x, prev);
+    prev = x;
+  }
+}
+
+TEST(JKRLaw, ForceAtEquilibriumAndBreak)
+{
+  const Contact c = pair_contact();
+  EXPECT_NEAR(contact_radius_ratio(1.0), 1.0, 1e-15);
+  EXPECT_NEAR(force_ratio(contact_radius_ratio(1.0)), 0.0, 1e-14);
+  const ContactForce eq = contact_force(c, c.delta0, 0.0);
+  EXPECT_NEAR(eq.elastic / c.Fc, 0.0, 1e-13);
+  EXPECT_NEAR(eq.a, c.a0, 1e-13 * c.a0);
+  const ContactForce br = contact_force(c, c.delta_c, 0.0);
+  EXPECT_NEAR(br.elastic / c.Fc, -5.0 / 9.0, 1e-7);    // sqrt(eps) at the tangent point
+  EXPECT_NEAR(force_ratio(X_BREAK), -5.0 / 9.0, 1e-14);
+  // touch: F = -(8/9) Fc
+  EXPECT_NEAR(force_ratio(contact_radius_ratio(0.0)), -8.0 / 9.0, 1e-14);
+}
+
+TEST(JKRLaw, PullOffWork)
+{
+  // work to break a contact quasi-statically from equilibrium: 1.2734 Fc delta0
+  const Contact c = pair_contact();
+  const double w_quad = work(c, c.delta0, c.delta_c, 200000) / (c.Fc * c.delta0);
+  EXPECT_NEAR(w_quad, 1.2734, 5e-5);
+  const double w_energy = break_energy_ratio() - energy_ratio(1.0);
+  EXPECT_NEAR(w_energy, 1.2734, 5e-5);
+  EXPECT_NEAR(w_energy, w_quad, 1e-6);
+}
+
+TEST(JKRLaw, EnergyIsAntiderivativeOfForce)
+{
+  const Contact c = pair_contact();
+  for (double s : {-0.8, -0.3, 0.5, 1.0, 3.0, 20.0}) {
+    const double h = 1e-6 * c.delta0;
+    const double d = s * c.delta0;
+    const double Up = contact_force(c, d + h, 0).energy, Um = contact_force(c, d - h, 0).energy;
+    EXPECT_NEAR((Up - Um) / (2 * h), contact_force(c, d, 0).elastic, 1e-6 * c.Fc) << "s = " << s;
+  }
+}
+
+TEST(JKRLaw, StiffnessAtEquilibrium)
+{
+  const Contact c = pair_contact();
+  EXPECT_NEAR(stiffness_ratio(1.0), 1.2, 1e-15);
+  EXPECT_NEAR(1.2 * c.Fc / c.delta0, 55.4, 0.1);    // N/m, REFERENCE section 2
+  const double m = 1000.0 * 4.0 / 3.0 * JKR_PI * r * r * r;
+  EXPECT_NEAR(contact_period(c, 0.5 * m) * 1e9, 1.23, 0.01);
+}
+
+TEST(JKRLaw, Hysteresis)
+{
+  const Contact c = pair_contact();
+  EXPECT_FALSE(in_contact(c, false, -0.1 * c.delta0));    // apart: no contact in the band
+  EXPECT_TRUE(in_contact(c, false, 0.0));                 // touch forms it
+  EXPECT_TRUE(in_contact(c, true, -0.8 * c.delta0));      // kept in the attractive band
+  EXPECT_FALSE(in_contact(c, true, -0.83 * c.delta0));    // broken past delta_c
+}
+
+TEST(JKRLaw, DampingForce)
+{
+  const Contact c = pair_contact();
+  const ContactForce f = contact_force(c, c.delta0, 2.0);
+  EXPECT_NEAR(f.damping, C_D * c.a0 * 2.0, 1e-20);
+}

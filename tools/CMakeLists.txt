@@ -1,0 +1,5 @@
+# Structure builders (C++) and the Python analysis package (tools/python).
+add_executable(aggjkr-build aggjkr_build.cpp)
+target_include_directories(aggjkr-build PRIVATE ${PROJECT_SOURCE_DIR}/src/USER-AGGJKR)
+target_compile_options(aggjkr-build PRIVATE -O2 -Wall -Wextra)
+set_target_properties(aggjkr-build PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${AGGJKR_BIN_DIR})
