@@ -1,0 +1,132 @@
+"""The three build routes of DESIGN.md: LAMMPS with the package compiled in
+(CMake, the default build), the legacy make route ('make yes-user-aggjkr'),
+and the plugin ('plugin load')."""
+import glob
+import os
+import re
+import shutil
+import subprocess
+
+import pytest
+
+from conftest import LMP, ROOT, run_lmp
+
+PKG = os.path.join(ROOT, "src", "USER-AGGJKR")
+PRISTINE = os.environ.get("AGGJKR_LAMMPS_PRISTINE", "")
+PLUGIN = os.environ.get("AGGJKR_PLUGIN", "")
+
+
+def package_styles():
+    """(kind, name) for every style the package's headers declare."""
+    styles = []
+    for h in sorted(glob.glob(os.path.join(PKG, "*.h"))):
+        for kind, name in re.findall(r"^(Pair|Fix|Compute)Style\(([^,]+),", open(h).read(), re.M):
+            styles.append((kind.lower(), name))
+    return styles
+
+
+def test_lmp_lists_package_and_every_style():
+    out = subprocess.run([LMP, "-h"], capture_output=True, text=True).stdout
+    pkgs = out.split("Installed packages:")[1].split("List of individual style")[0].split()
+    assert "USER-AGGJKR" in pkgs
+    for want in ("GRANULAR", "MOLECULE", "OPENMP", "PLUGIN", "PYTHON"):
+        assert want in pkgs
+    styles = package_styles()
+    assert ("pair", "aggjkr") in styles
+    for kind, name in styles:
+        if name.isupper():
+            continue        # internal styles (like NEIGH_HISTORY) are not listed
+        section = re.split(rf"\* {kind.capitalize()} styles:?\n", out)[1].split("* ")[0]
+        assert name in section.split(), f"{kind} style {name} missing from lmp -h"
+
+
+def test_plugin_registers_every_style_and_computes(tmp_path):
+    assert os.path.exists(PLUGIN), PLUGIN
+    deck = f"""
+plugin load {PLUGIN}
+plugin list
+units si
+atom_style sphere
+atom_modify map array
+region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single 1.99e-7 0 0
+set type 1 diameter 2e-7
+set type 1 density 1000
+comm_modify vel yes
+timestep 1e-11
+neighbor 2e-8 bin
+pair_style aggjkr
+pair_coeff * * {ROOT}/potentials/ice.aggjkr ice
+run 0
+print "FORCE $(fx[2]:%.17g)"
+"""
+    rc, out = run_lmp(deck, str(tmp_path))
+    assert rc == 0, out
+    for kind, name in package_styles():
+        assert re.search(rf"{kind} style plugin {re.escape(name)}\b", out, re.I), \
+            f"plugin does not register {kind} {name}"
+    # the plugin's code replaces the compiled-in styles
+    assert "Overriding built-in pair style aggjkr from plugin" in out
+    f_plugin = float(out.split("FORCE ")[1].split()[0])
+    rc, out2 = run_lmp(deck.replace(f"plugin load {PLUGIN}", ""), str(tmp_path))
+    assert rc == 0, out2
+    assert f_plugin == float(out2.split("FORCE ")[1].split()[0]) != 0.0
+
+
+@pytest.fixture
+def lammps_copy(tmp_path_factory):
+    """A private copy of the pristine LAMMPS tree (src and cmake copied,
+    the rest hard-linked), with the package registered by its script."""
+    assert os.path.isdir(PRISTINE), PRISTINE
+    dest = str(tmp_path_factory.mktemp("lammps") / "lammps")
+    os.makedirs(dest)
+    for entry in os.listdir(PRISTINE):
+        src = os.path.join(PRISTINE, entry)
+        if entry in ("src", "cmake"):
+            shutil.copytree(src, os.path.join(dest, entry), symlinks=True)
+        elif os.path.isdir(src):
+            subprocess.run(["cp", "-al", src, dest], check=True)
+    res = subprocess.run(["sh", os.path.join(PKG, "install-into-lammps.sh"), dest],
+                         capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    # registering twice changes nothing
+    before = open(os.path.join(dest, "cmake", "CMakeLists.txt")).read()
+    subprocess.run(["sh", os.path.join(PKG, "install-into-lammps.sh"), dest], check=True,
+                   capture_output=True)
+    assert open(os.path.join(dest, "cmake", "CMakeLists.txt")).read() == before
+    return dest
+
+
+def test_make_route(lammps_copy):
+    src = os.path.join(lammps_copy, "src")
+    run = lambda *a: subprocess.run(["make", *a], cwd=src, capture_output=True, text=True)
+    res = run("yes-user-aggjkr")
+    assert res.returncode == 0, res.stdout + res.stderr
+    for f in glob.glob(os.path.join(PKG, "*.cpp")) + glob.glob(os.path.join(PKG, "*.h")):
+        assert os.path.exists(os.path.join(src, os.path.basename(f)))
+    status = run("package-status").stdout
+    assert "Installed YES: package USER-AGGJKR" in status
+    # the make build's style headers pick the package up, and its sources
+    # compile in the make layout (src/ as the include directory)
+    subprocess.run(["sh", "Make.sh", "style"], cwd=src, check=True, capture_output=True)
+    assert '#include "pair_aggjkr.h"' in open(os.path.join(src, "style_pair.h")).read()
+    std = "-std=c++17" if int(os.environ.get("AGGJKR_LAMMPS_DATE", "20250204")) > 20220000 \
+        else "-std=c++11"
+    for f in ("pair_aggjkr.cpp", "fix_aggjkr_stats.cpp"):
+        res = subprocess.run(["mpicxx", std, "-O0", "-c", "-I.", "-DLAMMPS_SMALLBIG", f, "-o",
+                              "/dev/null"], cwd=src, capture_output=True, text=True)
+        assert res.returncode == 0, res.stderr
+    res = run("no-user-aggjkr")
+    assert res.returncode == 0
+    assert not os.path.exists(os.path.join(src, "pair_aggjkr.cpp"))
+
+
+def test_cmake_in_tree_route(lammps_copy, tmp_path):
+    res = subprocess.run(["cmake", "-S", os.path.join(lammps_copy, "cmake"), "-B",
+                          str(tmp_path / "b"), "-DPKG_USER-AGGJKR=on", "-DPKG_GRANULAR=on",
+                          "-DBUILD_MPI=on"], capture_output=True, text=True)
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
+    enabled = res.stdout.split("Enabled packages:")[1].splitlines()[0]
+    assert "USER-AGGJKR" in enabled.replace(";", " ").split()
