@@ -18,6 +18,8 @@
 #define LMP_AGGJKR_JKR_LAW_H
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace AggJKR {
 
@@ -44,6 +46,7 @@ inline double reduced_radius(double r1, double r2) { return r1 * r2 / (r1 + r2);
 struct Contact {
   double a0;         // equilibrium contact radius
   double delta0;     // equilibrium compression (F_E = 0)
+  double delta0_inv; // 1 / delta0, for the force loop
   double Fc;         // pull-off force 3 pi gamma R*
   double delta_c;    // break compression, negative: -BREAK_RATIO delta0
   double damping;    // C_D: F_D = C_D a d(delta)/dt
@@ -54,6 +57,7 @@ inline Contact make_contact(double Rstar, double Estar, double gamma, double dam
   Contact c;
   c.a0 = std::cbrt(9.0 * JKR_PI * gamma * Rstar * Rstar / Estar);
   c.delta0 = c.a0 * c.a0 / (3.0 * Rstar);
+  c.delta0_inv = 1.0 / c.delta0;
   c.Fc = 3.0 * JKR_PI * gamma * Rstar;
   c.delta_c = -BREAK_RATIO * c.delta0;
   c.damping = damping;
@@ -63,23 +67,52 @@ inline Contact make_contact(double Rstar, double Estar, double gamma, double dam
 /* Reduced compression for a reduced contact radius (the defining relation). */
 inline double delta_ratio(double x) { return 3.0 * x * x - 2.0 * std::sqrt(x); }
 
+/* max(v, 0) without a branch, so loops over contacts vectorise */
+inline double clamp_positive(double v) { return 0.5 * (v + std::fabs(v)); }
+
+/* Cube root of w > 0 (normal, not huge): a float bit-level estimate (Blinn's
+   constant, ~3% error) refined by three Halley steps y <- y (y^3 + 2w) /
+   (2y^3 + w), whose error falls as 3e-2 -> 1e-5 -> 1e-15 -> round-off.
+   A fixed, branch-free sequence of arithmetic, i.e. an evaluation of cbrt
+   (as libm's is), that compilers vectorise where std::cbrt stays scalar. */
+inline double cube_root(double w)
+{
+  const float wf = (float) w;
+  int32_t bits;
+  std::memcpy(&bits, &wf, sizeof(bits));
+  bits = (int32_t) ((double) bits * (1.0 / 3.0)) + 709921077;
+  float yf;
+  std::memcpy(&yf, &bits, sizeof(yf));
+  double y = yf;
+  double y3 = y * y * y;
+  y *= (y3 + 2.0 * w) / (2.0 * y3 + w);
+  y3 = y * y * y;
+  y *= (y3 + 2.0 * w) / (2.0 * y3 + w);
+  y3 = y * y * y;
+  y *= (y3 + 2.0 * w) / (2.0 * y3 + w);
+  return y;
+}
+
 /* x = a/a0 on the stable branch (x >= 6^(-2/3)) for s = delta/delta0 >= -BREAK_RATIO.
    Closed form: with y = sqrt(x), 3y^4 - 2y - s = 0. Ferrari's resolvent
    m^3 + (s/3) m - 1/18 = 0 has one real root m > 0 whenever s >= -(9/16)^(1/3)
    (its discriminant 1/1296 + s^3/729 vanishes exactly at the break point).
    Cardano gives m = A + B, A = cbrt(1/36 + sqrt(disc)), AB = -s/9; we use
-   m = (1/18) / (A^2 - AB + B^2), which has no cancellation for large s.
-   Then u = sqrt(2m) and y = (u + sqrt(4/(3u) - u^2)) / 2 (the larger root).
-   No iteration; arguments of sqrt are clamped at 0 against round-off. */
+   m = (1/18) / (A^2 - AB + B^2) = (1/18) A^2 / (A^4 - AB A^2 + AB^2), which
+   has no cancellation for large s. Then u = sqrt(2m) and
+   y = (u + sqrt(4/(3u) - u^2)) / 2 (the larger root). No iteration on the
+   contact equation and no branches; sqrt arguments are clamped at 0 against
+   round-off at the break point. */
 inline double contact_radius_ratio(double s)
 {
   const double disc = 1.0 / 1296.0 + s * s * s / 729.0;
-  const double A = std::cbrt(1.0 / 36.0 + std::sqrt(disc > 0.0 ? disc : 0.0));
+  const double A = cube_root(1.0 / 36.0 + std::sqrt(clamp_positive(disc)));
   const double AB = -s / 9.0;
-  const double m = (1.0 / 18.0) / (A * A - AB + AB * AB / (A * A));
+  const double A2 = A * A;
+  const double m = (1.0 / 18.0) * A2 / (A2 * A2 - AB * A2 + AB * AB);
   const double u = std::sqrt(2.0 * m);
   const double w = 4.0 / (3.0 * u) - u * u;
-  const double y = 0.5 * (u + std::sqrt(w > 0.0 ? w : 0.0));
+  const double y = 0.5 * (u + std::sqrt(clamp_positive(w)));
   return y * y;
 }
 

@@ -29,7 +29,7 @@ if [ "$mode" = link ]; then
 else
   if [ -L "$dest" ]; then rm -f "$dest"; fi
   mkdir -p "$dest"
-  cp "$here"/*.cpp "$here"/*.h "$here"/Install.sh "$here"/README "$dest"/
+  cp "$here"/*.cpp "$here"/*.h "$here"/Install.sh "$here"/README "$here"/USER-AGGJKR.cmake "$dest"/
 fi
 
 # CMake: add the package to the list of standard packages
@@ -41,6 +41,13 @@ if ! grep -q '^  USER-AGGJKR$' "$cml"; then
     echo "error: no 'set(STANDARD_PACKAGES' list in $cml; add USER-AGGJKR to it by hand" >&2
     exit 1
   }
+  rm -f "$cml" && mv "$cml.aggjkr.tmp" "$cml"
+fi
+
+# CMake: the package's own compile options, after all sources are known
+if ! grep -q 'USER-AGGJKR/USER-AGGJKR.cmake' "$cml"; then
+  cp "$cml" "$cml.aggjkr.tmp"
+  printf '\n# USER-AGGJKR: per-file compile options of the package\ninclude(${LAMMPS_SOURCE_DIR}/USER-AGGJKR/USER-AGGJKR.cmake OPTIONAL)\n' >> "$cml.aggjkr.tmp"
   rm -f "$cml" && mv "$cml.aggjkr.tmp" "$cml"
 fi
 

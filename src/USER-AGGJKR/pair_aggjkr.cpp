@@ -5,6 +5,7 @@
    after Arakawa, Furuichi & Nishiura (hierarchical granular piles).
 ------------------------------------------------------------------------- */
 
+
 #include "pair_aggjkr.h"
 
 #include "aggjkr_compat.h"
@@ -29,6 +30,35 @@
 
 using namespace LAMMPS_NS;
 using AggJKR::Contact;
+
+/* pass 2 of the force loop: everything per contact that is arithmetic --
+   distance, compression, the closed-form contact radius, elastic and
+   damping force -- in one loop without branches that the compiler
+   vectorises; also built for AVX2 and picked at run time where the CPU has
+   it. Inputs and outputs are the batch's arrays. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX2__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+static void contact_forces(int n, const double *__restrict rsq, const double *__restrict radsum,
+                           const double *__restrict vdot, const double *__restrict delta0_inv,
+                           const double *__restrict Fc, const double *__restrict damp_a0,
+                           double *__restrict xr, double *__restrict fpair,
+                           double *__restrict power)
+{
+#if defined(_OPENMP)
+#pragma omp simd
+#endif
+  for (int k = 0; k < n; k++) {
+    const double r = std::sqrt(rsq[k]);
+    const double rinv = 1.0 / r;
+    const double x = AggJKR::contact_radius_ratio((radsum[k] - r) * delta0_inv[k]);
+    const double rate = -vdot[k] * rinv;    // d(delta)/dt
+    const double fdamp = damp_a0[k] * x * rate;
+    xr[k] = x;
+    fpair[k] = (Fc[k] * AggJKR::force_ratio(x) + fdamp) * rinv;
+    power[k] = fdamp * rate;
+  }
+}
 
 static const char HISTORY_ID[] = "NEIGH_HISTORY_AGGJKR";
 static const char HISTORY_DUMMY_ID[] = "NEIGH_HISTORY_AGGJKR_DUMMY";
@@ -63,6 +93,7 @@ PairAggJKR::PairAggJKR(LAMMPS *lmp) : Pair(lmp)
   fixed_contact = nullptr;
   type_rmin = type_rmax = type_mmin = nullptr;
   last_dissipation_step = -1;
+  batch = new ContactBatch;
 
   // placeholders keep the fix order of the input script (as pair granular)
   fix_history = nullptr;
@@ -77,6 +108,7 @@ PairAggJKR::~PairAggJKR()
 {
   delete[] pvector;
   delete[] svector;
+  delete batch;
   if (modify->find_fix(HISTORY_ID) >= 0) modify->delete_fix(HISTORY_ID);
   if (modify->find_fix(HISTORY_DUMMY_ID) >= 0) modify->delete_fix(HISTORY_DUMMY_ID);
   if (modify->find_fix(STATS_ID) >= 0) modify->delete_fix(STATS_ID);
@@ -412,7 +444,6 @@ void PairAggJKR::compute(int eflag, int vflag)
 
   double **x = atom->x;
   double **v = atom->v;
-  double **f = atom->f;
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
@@ -425,8 +456,12 @@ void PairAggJKR::compute(int eflag, int vflag)
   int **firsttouch = fix_history->firstflag;
 
   const double ebreak = AggJKR::break_energy_ratio();
-  double ncontact = 0.0, nformed = 0.0, nbroken = 0.0, power = 0.0, elost = 0.0;
+  Tally tally;
+  ContactBatch &b = *batch;
+  b.n = 0;
 
+  // pass 1 (branchy, scalar): contact state and geometry; contacts that
+  // exist go to the batch, which is evaluated in vectorised chunks
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
@@ -436,7 +471,6 @@ void PairAggJKR::compute(int eflag, int vflag)
     const int *jlist = firstneigh[i];
     int *touch = firsttouch[i];
     const int jnum = numneigh[i];
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0;
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -451,69 +485,99 @@ void PairAggJKR::compute(int eflag, int vflag)
       if (!touch[jj]) {
         if (rsq > radsum * radsum) continue;    // not touched yet: no force
         touch[jj] = 1;
-        nformed += share;
+        tally.formed += share;
       }
 
       const int jtype = type[j];
       const Contact c = fixed_flag[itype][jtype] ? fixed_contact[itype][jtype]
                                                  : pair_contact(itype, jtype, radi, radius[j]);
-      const double r = sqrt(rsq);
-      const double delta = radsum - r;
-      if (delta < c.delta_c) {    // past the tangent point: the contact snaps
+      // delta < delta_c, i.e. past the tangent point: the contact snaps
+      const double rbreak = radsum - c.delta_c;
+      if (rsq > rbreak * rbreak) {
         touch[jj] = 0;
-        nbroken += share;
-        elost += share * ebreak * c.Fc * c.delta0;
+        tally.broken += share;
+        tally.break_energy += share * ebreak * c.Fc * c.delta0;
         continue;
       }
 
-      const double rinv = 1.0 / r;
-      // d(delta)/dt = -(v_i - v_j) . n, n = (x_i - x_j)/r
-      const double delta_rate =
-          -((vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz) * rinv;
-      const double xr = AggJKR::contact_radius_ratio(delta / c.delta0);
-      const double a = xr * c.a0;
-      const double fdamp = c.damping * a * delta_rate;
-      const double fpair = (c.Fc * AggJKR::force_ratio(xr) + fdamp) * rinv;
-
-      fxi += dx * fpair;
-      fyi += dy * fpair;
-      fzi += dz * fpair;
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= dx * fpair;
-        f[j][1] -= dy * fpair;
-        f[j][2] -= dz * fpair;
-      }
-      ncontact += share;
-      power += share * fdamp * delta_rate;
-
-      if (evflag) {
-        const double evdwl = eflag ? c.Fc * c.delta0 * AggJKR::energy_ratio(xr) : 0.0;
-        ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, dx, dy, dz);
-      }
+      const int k = b.n++;
+      b.i[k] = i;
+      b.j[k] = j;
+      b.dx[k] = dx;
+      b.dy[k] = dy;
+      b.dz[k] = dz;
+      b.rsq[k] = rsq;
+      b.radsum[k] = radsum;
+      b.vdot[k] = (vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz;
+      b.share[k] = share;
+      b.delta0_inv[k] = c.delta0_inv;
+      b.Fc[k] = c.Fc;
+      b.damp_a0[k] = c.damping * c.a0;
+      b.energy_scale[k] = c.Fc * c.delta0;
+      if (b.n == ContactBatch::SIZE) evaluate_batch(eflag, tally);
     }
-    f[i][0] += fxi;
-    f[i][1] += fyi;
-    f[i][2] += fzi;
   }
+  evaluate_batch(eflag, tally);
 
   // running totals; damping work counts once per step (not again in setup
   // of a following run at the same step)
   double *totals = fix_stats->totals;
-  totals[FixAggJKRStats::FORMED] += nformed;
-  totals[FixAggJKRStats::BROKEN] += nbroken;
-  totals[FixAggJKRStats::BREAK_ENERGY] += elost;
+  totals[FixAggJKRStats::FORMED] += tally.formed;
+  totals[FixAggJKRStats::BROKEN] += tally.broken;
+  totals[FixAggJKRStats::BREAK_ENERGY] += tally.break_energy;
   if (update->ntimestep > last_dissipation_step) {
     if (last_dissipation_step >= 0 || update->ntimestep > update->beginstep)
-      totals[FixAggJKRStats::DAMPING_ENERGY] += power * update->dt;
+      totals[FixAggJKRStats::DAMPING_ENERGY] += tally.power * update->dt;
     last_dissipation_step = update->ntimestep;
   }
-  pvector[CONTACTS] = ncontact;
+  pvector[CONTACTS] = tally.contacts;
   pvector[FORMED] = totals[FixAggJKRStats::FORMED];
   pvector[BROKEN] = totals[FixAggJKRStats::BROKEN];
   pvector[DAMPING_ENERGY] = totals[FixAggJKRStats::DAMPING_ENERGY];
   pvector[BREAK_ENERGY] = totals[FixAggJKRStats::BREAK_ENERGY];
 
   if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   pass 2 (vectorised): contact radii of the batch; pass 3: forces
+------------------------------------------------------------------------- */
+
+void PairAggJKR::evaluate_batch(int eflag, Tally &tally)
+{
+  ContactBatch &b = *batch;
+  const int n = b.n;
+  if (n == 0) return;
+  contact_forces(n, b.rsq, b.radsum, b.vdot, b.delta0_inv, b.Fc, b.damp_a0, b.xr, b.fpair,
+                 b.power);
+
+  // pass 3: scatter the forces, tally
+  double **f = atom->f;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  for (int k = 0; k < n; k++) {
+    const int i = b.i[k], j = b.j[k];
+    const double fpair = b.fpair[k];
+    const double fx = b.dx[k] * fpair, fy = b.dy[k] * fpair, fz = b.dz[k] * fpair;
+    f[i][0] += fx;
+    f[i][1] += fy;
+    f[i][2] += fz;
+    if (newton_pair || j < nlocal) {
+      f[j][0] -= fx;
+      f[j][1] -= fy;
+      f[j][2] -= fz;
+    }
+    tally.contacts += b.share[k];
+    tally.power += b.share[k] * b.power[k];
+  }
+  if (evflag) {
+    for (int k = 0; k < n; k++) {
+      const double evdwl = eflag ? b.energy_scale[k] * AggJKR::energy_ratio(b.xr[k]) : 0.0;
+      ev_tally(b.i[k], b.j[k], nlocal, newton_pair, evdwl, 0.0, b.fpair[k], b.dx[k], b.dy[k],
+               b.dz[k]);
+    }
+  }
+  b.n = 0;
 }
 
 /* ----------------------------------------------------------------------

@@ -65,6 +65,21 @@ class PairAggJKR : public Pair {
   int **fixed_flag;
   double *type_rmin, *type_rmax, *type_mmin;
 
+  // contacts gathered for one vectorised evaluation of their radii
+  struct ContactBatch {
+    static constexpr int SIZE = 256;
+    int n;
+    int i[SIZE], j[SIZE];
+    double dx[SIZE], dy[SIZE], dz[SIZE], rsq[SIZE], radsum[SIZE], vdot[SIZE], share[SIZE];
+    double delta0_inv[SIZE], Fc[SIZE], damp_a0[SIZE], energy_scale[SIZE];
+    double xr[SIZE], fpair[SIZE], power[SIZE];    // results of the vectorised pass
+  };
+  struct Tally {
+    double contacts = 0.0, formed = 0.0, broken = 0.0, power = 0.0, break_energy = 0.0;
+  };
+  ContactBatch *batch;
+  void evaluate_batch(int, Tally &);
+
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
   class FixAggJKRStats *fix_stats;

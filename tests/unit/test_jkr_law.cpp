@@ -149,3 +149,21 @@ TEST(JKRLaw, DampingForce)
   const ContactForce f = contact_force(c, c.delta0, 2.0);
   EXPECT_NEAR(f.damping, C_D * c.a0 * 2.0, 1e-20);
 }
+
+TEST(JKRLaw, CubeRootToRoundOff)
+{
+  // the vectorisable cube root of the closed form, over its whole range of use
+  double worst = 0.0;
+  for (double w = 1.0 / 36.0; w < 1e12; w *= 1.0137) {
+    const double ref = std::cbrt(w);
+    worst = std::fmax(worst, std::fabs(cube_root(w) - ref) / ref);
+  }
+  EXPECT_LT(worst, 1e-15);    // a few ulp
+}
+
+TEST(JKRLaw, ClampPositive)
+{
+  EXPECT_EQ(clamp_positive(-1e-300), 0.0);
+  EXPECT_EQ(clamp_positive(0.37), 0.37);
+  EXPECT_EQ(clamp_positive(0.0), 0.0);
+}

@@ -25,6 +25,8 @@ target_include_directories(aggjkrplugin PRIVATE "${pkg}" "${AGGJKR_LAMMPS_TREE}/
 # exceptions (later versions always have them)
 target_compile_definitions(aggjkrplugin PRIVATE LAMMPS_SMALLBIG LAMMPS_EXCEPTIONS)
 target_link_libraries(aggjkrplugin PRIVATE MPI::MPI_CXX)
+# as in LAMMPS's build (USER-AGGJKR.cmake): lets the contact loop vectorise
+target_compile_options(aggjkrplugin PRIVATE -fno-math-errno)
 # -Bsymbolic: the plugin's own classes bind to the plugin's code even when a
 # LAMMPS with the package compiled in already holds same-named symbols
 target_link_options(aggjkrplugin PRIVATE -Wl,-Bsymbolic)
