@@ -9,6 +9,7 @@
 #include "version.h"
 
 #include "fix_aggjkr_stats.h"
+#include "fix_wall_aggjkr.h"
 #include "pair_aggjkr.h"
 
 using namespace LAMMPS_NS;
@@ -51,4 +52,6 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (lammpsplugin_factory1 *) &create_pair<PairAggJKR>, nullptr);
   add(reg, lmp, handle, "fix", "AGGJKR_STATS", "running totals of pair aggjkr (internal)", nullptr,
       (lammpsplugin_factory2 *) &create_styled<FixAggJKRStats>);
+  add(reg, lmp, handle, "fix", "wall/aggjkr", "squeezing walls with the JKR law (USER-AGGJKR)",
+      nullptr, (lammpsplugin_factory2 *) &create_styled<FixWallAggJKR>);
 }

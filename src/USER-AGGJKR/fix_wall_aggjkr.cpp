@@ -1,0 +1,507 @@
+/* ----------------------------------------------------------------------
+   USER-AGGJKR package for LAMMPS
+
+   fix wall/aggjkr: squeezing walls with the JKR law of pair aggjkr
+------------------------------------------------------------------------- */
+
+#include "fix_wall_aggjkr.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "pair_aggjkr.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using AggJKR::Contact;
+
+enum { BOTTOM = 0, TOP = 1 };
+
+/* ---------------------------------------------------------------------- */
+
+FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), pair(nullptr), state(nullptr)
+{
+  if (!atom->radius_flag || !atom->rmass_flag)
+    error->all(FLERR, "Fix wall/aggjkr needs per-atom radius and mass: use 'atom_style sphere'");
+  if (domain->zperiodic)
+    error->all(FLERR,
+               "Fix wall/aggjkr needs a non-periodic z boundary for its walls: use e.g. "
+               "'boundary p p f'");
+
+  const std::string usage =
+      "fix ID group wall/aggjkr zlo Z0 zhi Z1 [squeeze exp TAU | squeeze velocity V | "
+      "squeeze none] [material E nu gamma C_D]";
+  bool have_lo = false, have_hi = false;
+  squeeze = NONE;
+  tau = speed = 0.0;
+  own_material = false;
+  mat_E = mat_nu = mat_gamma = mat_damping = 0.0;
+
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "zlo" || key == "zhi") {
+      if (iarg + 2 > narg) error->all(FLERR, "Missing value after {}: {}", key, usage);
+      const double z = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (key == "zlo") {
+        zlo = z;
+        have_lo = true;
+      } else {
+        zhi0 = z;
+        have_hi = true;
+      }
+      iarg += 2;
+    } else if (key == "squeeze") {
+      if (iarg + 2 > narg) error->all(FLERR, "Missing squeeze mode: {}", usage);
+      const std::string mode = arg[iarg + 1];
+      if (mode == "none") {
+        squeeze = NONE;
+        iarg += 2;
+      } else if (mode == "exp" || mode == "velocity") {
+        if (iarg + 3 > narg) error->all(FLERR, "squeeze {} needs a value: {}", mode, usage);
+        const double value = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        if (mode == "exp") {
+          if (value <= 0.0)
+            error->all(FLERR, "fix wall/aggjkr: squeeze exp time scale {} must be > 0", value);
+          squeeze = EXPONENTIAL;
+          tau = value;
+        } else {
+          squeeze = VELOCITY;
+          speed = value;
+        }
+        iarg += 3;
+      } else
+        error->all(FLERR, "Unknown squeeze mode '{}': use exp, velocity or none", mode);
+    } else if (key == "material") {
+      if (iarg + 5 > narg) error->all(FLERR, "material needs E nu gamma C_D: {}", usage);
+      mat_E = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      mat_nu = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      mat_gamma = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      mat_damping = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
+      if (mat_E <= 0.0 || mat_nu <= -1.0 || mat_nu >= 0.5 || mat_gamma < 0.0 || mat_damping < 0.0)
+        error->all(FLERR,
+                   "fix wall/aggjkr material needs E > 0, -1 < nu < 0.5, gamma >= 0, C_D >= 0");
+      own_material = true;
+      iarg += 5;
+    } else
+      error->all(FLERR, "Unknown fix wall/aggjkr keyword '{}': {}", key, usage);
+  }
+  if (!have_lo || !have_hi) error->all(FLERR, "Fix wall/aggjkr needs zlo and zhi: {}", usage);
+  if (zhi0 <= zlo)
+    error->all(FLERR, "Fix wall/aggjkr: top wall zhi = {} must lie above the bottom wall zlo = {}",
+               zhi0, zlo);
+  if (zlo < domain->boxlo[2] || zhi0 > domain->boxhi[2])
+    error->all(FLERR,
+               "Fix wall/aggjkr: walls at z = {} and {} lie outside the box ({} to {}); "
+               "enlarge the box in z or move the walls",
+               zlo, zhi0, domain->boxlo[2], domain->boxhi[2]);
+
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = NVECTOR;
+  global_freq = 1;
+  extscalar = 1;
+  extvector = -1;
+  extlist = new int[NVECTOR];
+  // forces, works, energies and counts grow with the system; the rest not
+  const int ext[NVECTOR] = {1, 1, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1};
+  for (int k = 0; k < NVECTOR; k++) extlist[k] = ext[k];
+  energy_global_flag = 1;
+  restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+
+  t_ref = 0.0;
+  step_ref = update->ntimestep;
+  last_dt = update->dt;
+  for (double &s : step_sum) s = 0.0;
+  for (double &t : totals) t = 0.0;
+  have_prev = false;
+  last_dissipation_step = -1;
+  reduced = false;
+  checked_start = false;
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++) state[i][BOTTOM] = state[i][TOP] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixWallAggJKR::~FixWallAggJKR()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(state);
+  delete[] extlist;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixWallAggJKR::setmask()
+{
+  return POST_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallAggJKR::init()
+{
+  pair = dynamic_cast<PairAggJKR *>(force->pair_match("aggjkr", 1));
+  if (!own_material) {
+    if (!pair)
+      error->all(FLERR,
+                 "Fix wall/aggjkr takes the grain material from pair_style aggjkr; define that "
+                 "pair style or give the fix 'material E nu gamma C_D'");
+    for (int t = 1; t <= atom->ntypes; t++)
+      if (!pair->type_material(t))
+        error->all(FLERR,
+                   "Fix wall/aggjkr needs the material of atom type {}: set pair_coeff {} {} "
+                   "or give the fix 'material E nu gamma C_D'",
+                   t, t, t);
+  }
+  if (update->dt != last_dt) reset_dt();
+
+  // a constant-speed top wall must not pass the bottom one during this run
+  if (squeeze == VELOCITY && speed > 0.0 && update->endstep > update->ntimestep) {
+    const double t_end = elapsed() + (update->endstep - update->ntimestep) * update->dt;
+    if (top_position(t_end) <= zlo) {
+      const double left = (top_position(elapsed()) - zlo) / (speed * update->dt);
+      error->all(FLERR,
+                 "Fix wall/aggjkr: the top wall, moving at {}, would reach the bottom wall "
+                 "before the run ends, after about {:.0f} more steps; run fewer steps or lower "
+                 "the speed",
+                 speed, left);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallAggJKR::setup(int vflag)
+{
+  if (!checked_start) check_grains_inside();
+  checked_start = true;
+  post_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   grains whose centres lie behind a wall when the fix starts are an error
+------------------------------------------------------------------------- */
+
+void FixWallAggJKR::check_grains_inside()
+{
+  const double ztop = top_position(elapsed());
+  bigint nbad = 0;
+  tagint first = 0;
+  double zfirst = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double z = atom->x[i][2];
+    if (z < zlo || z > ztop) {
+      if (nbad == 0) {
+        first = atom->tag[i];
+        zfirst = z;
+      }
+      nbad++;
+    }
+  }
+  bigint all;
+  MPI_Allreduce(&nbad, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all) {
+    int me_bad = nbad > 0 ? comm->me : comm->nprocs;
+    int who;
+    MPI_Allreduce(&me_bad, &who, 1, MPI_INT, MPI_MIN, world);
+    double info[2] = {(double) first, zfirst};
+    MPI_Bcast(info, 2, MPI_DOUBLE, who, world);
+    error->all(FLERR,
+               "Fix wall/aggjkr: {} grain(s) start behind a wall (e.g. atom {} at z = {}, walls at "
+               "{} and {}); move the walls or the grains",
+               all, (tagint) info[0], info[1], zlo, ztop);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixWallAggJKR::elapsed() const
+{
+  return t_ref + (update->ntimestep - step_ref) * update->dt;
+}
+
+void FixWallAggJKR::reset_dt()
+{
+  // fold the time run with the previous timestep into the reference
+  t_ref += (update->ntimestep - step_ref) * last_dt;
+  step_ref = update->ntimestep;
+  last_dt = update->dt;
+}
+
+double FixWallAggJKR::top_position(double t) const
+{
+  switch (squeeze) {
+    case EXPONENTIAL:
+      return zlo + (zhi0 - zlo) * exp(-t / tau);
+    case VELOCITY:
+      return zhi0 - speed * t;
+    default:
+      return zhi0;
+  }
+}
+
+double FixWallAggJKR::top_velocity(double t) const
+{
+  switch (squeeze) {
+    case EXPONENTIAL:
+      return -(top_position(t) - zlo) / tau;
+    case VELOCITY:
+      return -speed;
+    default:
+      return 0.0;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+Contact FixWallAggJKR::wall_contact(int itype, double radius) const
+{
+  // a flat wall: R* = r; wall and grain of the same material
+  if (own_material)
+    return AggJKR::make_contact(radius, AggJKR::reduced_modulus(mat_E, mat_nu, mat_E, mat_nu),
+                                mat_gamma, mat_damping);
+  const PairAggJKR::Material &m = *pair->type_material(itype);
+  return AggJKR::make_contact(radius, AggJKR::reduced_modulus(m.E, m.nu, m.E, m.nu), m.gamma,
+                              m.damping);
+}
+
+/* ----------------------------------------------------------------------
+   JKR force of one grain on one wall (positive: pushes grain and wall
+   apart), with the contact's hysteresis kept in state[i][wall]
+------------------------------------------------------------------------- */
+
+double FixWallAggJKR::wall_force(int i, int wall, double delta, double rate, double &power)
+{
+  power = 0.0;
+  const bool was = state[i][wall] > 0.5;
+  if (!was && delta < 0.0) return 0.0;
+  const Contact c = wall_contact(atom->type[i], atom->radius[i]);
+  if (!AggJKR::in_contact(c, was, delta)) {
+    state[i][wall] = 0.0;
+    totals[3] += AggJKR::break_energy_ratio() * c.Fc * c.delta0;
+    return 0.0;
+  }
+  state[i][wall] = 1.0;
+  const AggJKR::ContactForce cf = AggJKR::contact_force(c, delta, rate);
+  step_sum[2] += cf.energy;
+  step_sum[3 + wall] += 1.0;
+  power = cf.damping * rate;
+  return cf.elastic + cf.damping;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallAggJKR::post_force(int /*vflag*/)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  const double t = elapsed();
+  const double ztop = top_position(t);
+  const double vtop = top_velocity(t);
+  if (ztop <= zlo)
+    error->all(FLERR,
+               "Fix wall/aggjkr: the top wall reached the bottom wall at step {}; stop the "
+               "run earlier or lower the speed",
+               update->ntimestep);
+
+  for (double &s : step_sum) s = 0.0;
+  double power_sum = 0.0, power;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    // bottom: delta = r - (z - zlo), grows as the grain moves down
+    const double fb = wall_force(i, BOTTOM, radius[i] - (x[i][2] - zlo), -v[i][2], power);
+    power_sum += power;
+    // top: delta = r - (ztop - z), grows as the grain rises or the wall comes down
+    const double ft = wall_force(i, TOP, radius[i] - (ztop - x[i][2]), v[i][2] - vtop, power);
+    power_sum += power;
+    f[i][2] += fb - ft;
+    step_sum[0] += fb;
+    step_sum[1] += ft;
+  }
+
+  // running totals, once per step: work by the walls (trapezoid in the
+  // force over each wall displacement) and damping losses
+  if (update->ntimestep > last_dissipation_step) {
+    const double pos[2] = {zlo, ztop};
+    if (have_prev) {
+      // a wall moving by dz does work F_wall_on_grains . dz on the grains:
+      // +F at the bottom (force up, dz up), -F at the top
+      totals[0] += 0.5 * (prev_force[0] + step_sum[0]) * (pos[0] - prev_position[0]);
+      totals[1] -= 0.5 * (prev_force[1] + step_sum[1]) * (pos[1] - prev_position[1]);
+      totals[2] += power_sum * update->dt;
+    }
+    for (int w = 0; w < 2; w++) {
+      prev_force[w] = step_sum[w];
+      prev_position[w] = pos[w];
+    }
+    have_prev = true;
+    last_dissipation_step = update->ntimestep;
+  }
+  reduced = false;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallAggJKR::reduce()
+{
+  if (reduced) return;
+  double local[10], all[10];
+  for (int k = 0; k < 5; k++) local[k] = step_sum[k];
+  for (int k = 0; k < 4; k++) local[5 + k] = totals[k];
+  double vol = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) vol += atom->radius[i] * atom->radius[i] * atom->radius[i];
+  local[9] = 4.0 * AggJKR::JKR_PI / 3.0 * vol;
+  MPI_Allreduce(local, all, 10, MPI_DOUBLE, MPI_SUM, world);
+
+  const double t = elapsed();
+  const double ztop = top_position(t);
+  const double area = domain->xprd * domain->yprd;
+  global[FORCE_BOTTOM] = all[0];
+  global[FORCE_TOP] = all[1];
+  global[PRESSURE_BOTTOM] = all[0] / area;
+  global[PRESSURE_TOP] = all[1] / area;
+  global[GAP] = ztop - zlo;
+  global[TOP_POSITION] = ztop;
+  global[TOP_SPEED] = -top_velocity(t);
+  global[FILLING] = all[9] / (area * (ztop - zlo));
+  global[WORK_BOTTOM] = all[5];
+  global[WORK_TOP] = all[6];
+  global[WALL_ENERGY] = all[2];
+  global[DAMPING_ENERGY] = all[7];
+  global[BREAK_ENERGY] = all[8];
+  global[CONTACTS_BOTTOM] = all[3];
+  global[CONTACTS_TOP] = all[4];
+  reduced = true;
+}
+
+double FixWallAggJKR::compute_scalar()
+{
+  reduce();
+  return global[WALL_ENERGY];
+}
+
+double FixWallAggJKR::compute_vector(int n)
+{
+  reduce();
+  return global[n];
+}
+
+/* ----------------------------------------------------------------------
+   global restart: elapsed time and running totals (all ranks call this)
+------------------------------------------------------------------------- */
+
+void FixWallAggJKR::write_restart(FILE *fp)
+{
+  double sums[4];
+  MPI_Allreduce(totals, sums, 4, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me == 0) {
+    double list[8] = {elapsed(), sums[0], sums[1], sums[2], sums[3], (double) squeeze, tau,
+                      speed};
+    int size = sizeof(list);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 8, fp);
+  }
+}
+
+void FixWallAggJKR::restart(char *buf)
+{
+  double list[8];
+  memcpy(list, buf, sizeof(list));
+  t_ref = list[0];
+  step_ref = update->ntimestep;
+  last_dt = update->dt;
+  for (int k = 0; k < 4; k++) totals[k] = comm->me == 0 ? list[1 + k] : 0.0;
+  checked_start = true;    // a continued run, not a start
+  have_prev = false;
+}
+
+/* ----------------------------------------------------------------------
+   per-grain contact state: grows, migrates and is restarted with the grain
+------------------------------------------------------------------------- */
+
+double FixWallAggJKR::memory_usage()
+{
+  return (double) atom->nmax * 2 * sizeof(double);
+}
+
+void FixWallAggJKR::grow_arrays(int nmax)
+{
+  memory->grow(state, nmax, 2, "wall/aggjkr:state");
+}
+
+void FixWallAggJKR::copy_arrays(int i, int j, int /*delflag*/)
+{
+  state[j][0] = state[i][0];
+  state[j][1] = state[i][1];
+}
+
+void FixWallAggJKR::set_arrays(int i)
+{
+  state[i][0] = state[i][1] = 0.0;
+}
+
+int FixWallAggJKR::pack_exchange(int i, double *buf)
+{
+  buf[0] = state[i][0];
+  buf[1] = state[i][1];
+  return 2;
+}
+
+int FixWallAggJKR::unpack_exchange(int nlocal, double *buf)
+{
+  state[nlocal][0] = buf[0];
+  state[nlocal][1] = buf[1];
+  return 2;
+}
+
+int FixWallAggJKR::pack_restart(int i, double *buf)
+{
+  // first value: the count including itself, as other fixes expect
+  buf[0] = 3;
+  buf[1] = state[i][0];
+  buf[2] = state[i][1];
+  return 3;
+}
+
+void FixWallAggJKR::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  state[nlocal][0] = extra[nlocal][m + 1];
+  state[nlocal][1] = extra[nlocal][m + 2];
+}
+
+int FixWallAggJKR::size_restart(int /*nlocal*/)
+{
+  return 3;
+}
+
+int FixWallAggJKR::maxsize_restart()
+{
+  return 3;
+}

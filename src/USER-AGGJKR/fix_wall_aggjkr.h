@@ -1,0 +1,96 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-AGGJKR package for LAMMPS
+
+   fix wall/aggjkr: the two walls normal to z that squeeze a sample, a fixed
+   bottom wall and a top wall moving as L_z(t) = L_z,0 exp(-t/tau) or at
+   constant speed, with the JKR contact law of pair aggjkr (aggjkr_jkr_law.h,
+   R* = r, same-material wall) and per-grain contact hysteresis.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(wall/aggjkr,FixWallAggJKR);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_WALL_AGGJKR_H
+#define LMP_FIX_WALL_AGGJKR_H
+
+#include "fix.h"
+
+#include "aggjkr_jkr_law.h"
+
+namespace LAMMPS_NS {
+
+class FixWallAggJKR : public Fix {
+ public:
+  // entries of the global vector (1-based in input scripts)
+  enum {
+    FORCE_BOTTOM, FORCE_TOP, PRESSURE_BOTTOM, PRESSURE_TOP, GAP, TOP_POSITION, TOP_SPEED,
+    FILLING, WORK_BOTTOM, WORK_TOP, WALL_ENERGY, DAMPING_ENERGY, BREAK_ENERGY,
+    CONTACTS_BOTTOM, CONTACTS_TOP, NVECTOR
+  };
+  enum Squeeze { NONE, EXPONENTIAL, VELOCITY };
+
+  FixWallAggJKR(class LAMMPS *, int, char **);
+  ~FixWallAggJKR() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  void reset_dt() override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+  // top-wall position and velocity (dz/dt) at elapsed time t
+  double top_position(double t) const;
+  double top_velocity(double t) const;
+
+ protected:
+  double zlo, zhi0;       // bottom wall; top wall at creation
+  Squeeze squeeze;
+  double tau, speed;      // exp time scale; constant speed (positive: down)
+  bool own_material;
+  double mat_E, mat_nu, mat_gamma, mat_damping;
+  class PairAggJKR *pair;
+
+  // elapsed time since creation: t_ref at step_ref, then dt per step
+  double t_ref, last_dt;
+  bigint step_ref;
+  double elapsed() const;
+
+  double **state;    // per grain: in contact with bottom [0] / top [1] wall
+
+  // this rank's share of the current step and of the running totals
+  double step_sum[5];    // F_bottom, F_top, wall energy, contacts bottom, contacts top
+  double totals[4];      // work bottom, work top, damping energy, break energy
+  double prev_force[2], prev_position[2];
+  bool have_prev;
+  bigint last_dissipation_step;
+  bool reduced;
+  double global[NVECTOR];
+  bool checked_start;
+
+  AggJKR::Contact wall_contact(int itype, double radius) const;
+  double wall_force(int i, int wall, double delta, double rate, double &power);
+  void reduce();
+  void check_grains_inside();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,73 @@
+"""python3 -m aggjkr COMMAND ...
+
+  fit-single CSV --r-agg N          fit the section-4 law to a single-aggregate run
+  plot-single CSV --r-agg N --out PNG   force-displacement plot with the fit
+  model --r-agg N [--phi-min A --phi-max B --n K]   the model on a phi grid as CSV
+  plot-model --r-agg N --out PNG [--v-wall V]       the compression-curve model
+
+CSV is what examples/single-aggregate writes (delta_wall, F_top, F_bottom,
+Z_agg); --r-agg is in grain radii (0.1 um).
+"""
+import argparse
+import sys
+
+import numpy as np
+
+from . import fit, model, plots, readers
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python3 -m aggjkr", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    for name in ("fit-single", "plot-single"):
+        s = sub.add_parser(name)
+        s.add_argument("csv")
+        s.add_argument("--r-agg", type=float, required=True)
+        if name == "plot-single":
+            s.add_argument("--out", required=True)
+    s = sub.add_parser("model")
+    s.add_argument("--r-agg", type=float, required=True)
+    s.add_argument("--phi-min", type=float, default=0.08)
+    s.add_argument("--phi-max", type=float, default=0.9)
+    s.add_argument("--n", type=int, default=200)
+    s = sub.add_parser("plot-model")
+    s.add_argument("--r-agg", type=float, required=True)
+    s.add_argument("--out", required=True)
+    s.add_argument("--v-wall", type=float, default=None)
+    a = ap.parse_args(argv)
+    r = model.DEFAULT.r
+    r_agg = a.r_agg * r
+    try:
+        if a.cmd in ("fit-single", "plot-single"):
+            d = readers.read_csv(a.csv, required=("delta_wall", "F_top"))
+            res = fit.fit_aggregate_force(d["delta_wall"], d["F_top"], r_agg)
+            print(f"k_agg = {res.values['k_agg']:.4g} ± {res.errors['k_agg']:.2g} N/m, "
+                  f"F_max = {res.values['F_max']:.4g} ± {res.errors['F_max']:.2g} N, "
+                  f"Y_agg = {res.values['Y_agg']:.4g} ± {res.errors['Y_agg']:.2g} Pa "
+                  f"(r_agg = {a.r_agg:g} r; paper: k = {model.k_agg(r_agg):.3g} N/m, "
+                  f"F_max = {model.F_max(r_agg):.3g} N, Y = 1.0e6 Pa)")
+            if a.cmd == "plot-single":
+                plots.force_displacement(a.out, d["delta_wall"], d["F_top"], d.get("F_bottom"),
+                                         d.get("Z_agg"), res, r_agg,
+                                         title=f"single aggregate, r_agg = {a.r_agg:g} r")
+                print(f"wrote {a.out}")
+        elif a.cmd == "model":
+            phi = np.linspace(a.phi_min, a.phi_max, a.n)
+            P, stage = model.pressure(phi, r_agg)
+            s = phi / model.DEFAULT.phi_agg
+            print("phi,phi_str,P,stage,P_S1,P_S2,P_S3")
+            for row in zip(phi, s, P, stage, model.P_S1(s, r_agg), model.P_S2(s, r_agg),
+                           model.P_S3(phi, r_agg)):
+                print(",".join(f"{v:.6g}" for v in row))
+        elif a.cmd == "plot-model":
+            plots.compression_curve(a.out, r_agg, v_wall=a.v_wall)
+            print(f"wrote {a.out}")
+    except (readers.FormatError, ValueError, OSError) as e:
+        print(f"aggjkr: error: {e}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,81 @@
+"""Fits of the model to runs; each returns values with 1-sigma uncertainties."""
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import curve_fit
+
+from . import model
+
+
+@dataclass
+class Fit:
+    values: dict
+    errors: dict
+
+    def __str__(self):
+        return ", ".join(f"{k} = {v:.4g} ± {self.errors[k]:.2g}" for k, v in self.values.items())
+
+
+def _check(x, y, n_min):
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if x.shape != y.shape or x.ndim != 1:
+        raise ValueError(f"x and y must be 1-d arrays of one length, got {x.shape} and {y.shape}")
+    ok = np.isfinite(x) & np.isfinite(y)
+    if ok.sum() < n_min:
+        raise ValueError(f"need at least {n_min} finite points, got {ok.sum()}")
+    return x[ok], y[ok]
+
+
+def fit_aggregate_force(delta_wall, force, r_agg, delta_off=None, params=None):
+    """k_agg, F_max (delta_off fixed, 1.5 r by default) of the section-4 law,
+    plus Y_agg = 2 k / (pi r_agg)."""
+    p = params or model.DEFAULT
+    d_off = p.delta_off_r * p.r if delta_off is None else delta_off
+    x, y = _check(delta_wall, force, 4)
+    top = np.percentile(y, 90)
+    lin = (x > d_off) & (y < 0.5 * top)
+    k0 = np.polyfit(x[lin] - d_off, y[lin], 1)[0] if lin.sum() > 2 else top / (x.max() - d_off)
+    f = lambda d, k, Fmax: model.aggregate_force(d, r_agg, p, k=k, Fmax=Fmax, delta_off=d_off)
+    (k, Fmax), cov = curve_fit(f, x, y, p0=[max(k0, 1e-12), max(top, 1e-30)])
+    ek, eF = np.sqrt(np.diag(cov))
+    Y = model.yield_stress(k, r_agg)
+    return Fit({"k_agg": k, "F_max": Fmax, "Y_agg": Y},
+               {"k_agg": ek, "F_max": eF, "Y_agg": Y * ek / k})
+
+
+def fit_stage1(phi_str, P, r_agg, params=None):
+    """P_mid and n of stage 1, fitted in log pressure."""
+    p = params or model.DEFAULT
+    x, y = _check(phi_str, P, 3)
+    ok = (x > p.phi_min) & (x < p.phi_max) & (y > 0)
+    x, y = x[ok], y[ok]
+    g = lambda s, lnPmid, n: lnPmid + (1 + 1 / n) * np.log((s - p.phi_min) / (p.phi_max - s))
+    (lnPmid, n), cov = curve_fit(g, x, np.log(y), p0=[np.log(np.median(y)), 1.0])
+    e = np.sqrt(np.diag(cov))
+    Pm = np.exp(lnPmid)
+    return Fit({"P_mid": Pm, "n": n}, {"P_mid": Pm * e[0], "n": e[1]})
+
+
+def _scale_factor(P, M, name):
+    ok = np.isfinite(M) & (M > 0) & (P > 0)
+    if ok.sum() < 2:
+        raise ValueError(f"need at least 2 points where the {name} formula is positive")
+    r = np.log(P[ok]) - np.log(M[ok])
+    return np.exp(r.mean()), np.exp(r.mean()) * r.std(ddof=1) / np.sqrt(ok.sum())
+
+
+def fit_c2(phi_str, P, r_agg, params=None):
+    """Correction factor c2 of stage 2 (geometric mean of P / P_S2 with c2 = 1)."""
+    p = (params or model.DEFAULT).with_(c2=1.0)
+    x, y = _check(phi_str, P, 2)
+    c, e = _scale_factor(y, model.P_S2(x, r_agg, p), "stage-2")
+    return Fit({"c2": c}, {"c2": e})
+
+
+def fit_c3(phi, P, r_agg, params=None):
+    """Correction factor c3 of stage 3."""
+    p = (params or model.DEFAULT).with_(c3=1.0)
+    x, y = _check(phi, P, 2)
+    c, e = _scale_factor(y, model.P_S3(x, r_agg, p), "stage-3")
+    return Fit({"c3": c}, {"c3": e})

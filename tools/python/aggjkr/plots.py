@@ -1,0 +1,81 @@
+"""PNG plots (matplotlib, Agg backend) with labelled axes and units."""
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from . import model  # noqa: E402
+
+
+def _nonempty(name, *arrays):
+    for a in arrays:
+        a = np.asarray(a, dtype=float)
+        if a.size == 0 or not np.isfinite(a).any():
+            raise ValueError(f"{name}: no data to plot")
+
+
+def force_displacement(out, delta_wall, F_top, F_bottom=None, Z_agg=None, fit=None,
+                       r_agg=None, params=None, title=None):
+    """F_top (and F_bottom) against delta_wall with the fitted section-4 law;
+    a second panel with <Z_agg> if given."""
+    _nonempty("force_displacement", delta_wall, F_top)
+    p = params or model.DEFAULT
+    n = 2 if Z_agg is not None else 1
+    fig, axes = plt.subplots(n, 1, figsize=(6, 3.2 * n), sharex=True, squeeze=False)
+    ax = axes[0, 0]
+    d_um = np.asarray(delta_wall) * 1e6
+    ax.plot(d_um, np.asarray(F_top) * 1e6, lw=1, label="top wall")
+    if F_bottom is not None:
+        ax.plot(d_um, np.asarray(F_bottom) * 1e6, lw=1, label="bottom wall")
+    if fit is not None and r_agg is not None:
+        d = np.linspace(0, np.max(delta_wall), 400)
+        F = model.aggregate_force(d, r_agg, p, k=fit.values["k_agg"], Fmax=fit.values["F_max"])
+        ax.plot(d * 1e6, F * 1e6, "k--", label=(f"fit: k = {fit.values['k_agg']:.3g} N/m, "
+                                               f"F_max = {fit.values['F_max'] * 1e6:.3g} µN"))
+    ax.set_ylabel("force on wall (µN)")
+    ax.legend(fontsize=8)
+    if title:
+        ax.set_title(title)
+    if Z_agg is not None:
+        axes[1, 0].plot(d_um, Z_agg, lw=1)
+        axes[1, 0].set_ylabel(r"$\langle Z_{\rm agg}\rangle$")
+    axes[-1, 0].set_xlabel(r"$\delta_{\rm wall}$ (µm)")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
+def compression_curve(out, r_agg, phi=None, P_top=None, P_bottom=None, v_wall=None,
+                      params=None, title=None):
+    """P against phi: data (if given), the three stage formulas and the combined
+    model; log pressure axis; the region where P is below the dynamic
+    pressure 1/2 rho phi v_wall^2 shaded."""
+    p = params or model.DEFAULT
+    fig, ax = plt.subplots(figsize=(6, 4))
+    grid = np.linspace(p.phi_min * p.phi_agg * 1.001, 0.9, 800)
+    s = grid / p.phi_agg
+    ax.plot(grid, model.P_S1(s, r_agg, p), "C0:", label="stage 1")
+    ax.plot(grid, model.P_S2(s, r_agg, p), "C2:", label="stage 2")
+    ax.plot(grid, model.P_S3(grid, r_agg, p), "C7:", label="stage 3")
+    P, _ = model.pressure(grid, r_agg, p)
+    ax.plot(grid, P, "k-", lw=1.5, label="semi-analytic model")
+    if phi is not None:
+        _nonempty("compression_curve", phi, P_top)
+        ax.plot(phi, P_top, "C3.", ms=2, label=r"$P_{\rm top}$")
+        if P_bottom is not None:
+            ax.plot(phi, P_bottom, "C1.", ms=2, label=r"$P_{\rm bottom}$")
+    if v_wall is not None:
+        ax.fill_between(grid, 1e-3, model.P_dyn(grid, v_wall, p), color="0.85",
+                        label="dynamic pressure")
+    ax.set_yscale("log")
+    ax.set_ylim(1.0, 1e9)
+    ax.set_xlabel(r"filling factor $\phi$")
+    ax.set_ylabel("pressure (Pa)")
+    ax.legend(fontsize=8)
+    ax.set_title(title or f"r_agg = {r_agg / p.r:.0f} r")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out

@@ -1,0 +1,103 @@
+"""Readers for what the decks write: LAMMPS log thermo blocks, fix print CSV
+files, fix ave/time files; and a helper that runs LAMMPS commands through
+the LAMMPS Python module."""
+import numpy as np
+
+
+class FormatError(ValueError):
+    """A file that is not what the reader expects."""
+
+
+def read_log(path):
+    """All thermo blocks of a LAMMPS log: a list of dicts column -> array."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    blocks, i = [], 0
+    while i < len(lines):
+        words = lines[i].split()
+        if words and words[0] == "Step":
+            cols, rows = words, []
+            i += 1
+            while i < len(lines) and not lines[i].startswith("Loop time"):
+                w = lines[i].split()
+                if len(w) == len(cols):
+                    try:
+                        rows.append([float(x) for x in w])
+                    except ValueError:
+                        pass      # warnings interleaved with thermo output
+                elif w and not lines[i].startswith(("WARNING", "  ")):
+                    break
+                i += 1
+            if not rows:
+                raise FormatError(f"{path}: thermo block with columns {cols} has no rows")
+            a = np.array(rows)
+            blocks.append({c: a[:, k] for k, c in enumerate(cols)})
+        i += 1
+    if not blocks:
+        raise FormatError(f"{path}: no thermo block (no line starting with 'Step')")
+    return blocks
+
+
+def read_csv(path, required=()):
+    """A comma-separated file with a header line (fix print ... title): dict of arrays."""
+    with open(path) as f:
+        header = f.readline().strip()
+        if not header or "," not in header:
+            raise FormatError(f"{path}: no comma-separated header line")
+        cols = header.lstrip("#").strip().split(",")
+        rows = []
+        for n, line in enumerate(f, start=2):
+            if not line.strip() or line.startswith("#"):
+                continue
+            w = line.strip().split(",")
+            if len(w) != len(cols):
+                raise FormatError(f"{path}:{n}: {len(w)} columns, header has {len(cols)}")
+            rows.append([float(x) for x in w])
+    if not rows:
+        raise FormatError(f"{path}: no data rows")
+    a = np.array(rows)
+    out = {c: a[:, k] for k, c in enumerate(cols)}
+    missing = [c for c in required if c not in out]
+    if missing:
+        raise FormatError(f"{path}: missing columns {missing} (has {cols})")
+    return out
+
+
+def read_ave_time(path):
+    """A fix ave/time file of global scalars/vectors (mode scalar): dict of arrays."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    comments = [l for l in lines if l.startswith("#")]
+    if len(comments) < 2:
+        raise FormatError(f"{path}: not a fix ave/time file")
+    cols = comments[-1].lstrip("#").split()
+    rows = [[float(x) for x in l.split()] for l in lines if l.strip() and not l.startswith("#")]
+    if not rows or any(len(r) != len(cols) for r in rows):
+        raise FormatError(f"{path}: rows do not match the columns {cols}")
+    a = np.array(rows)
+    return {c: a[:, k] for k, c in enumerate(cols)}
+
+
+def run_lammps(commands, cmdargs=("-nocite", "-log", "none", "-screen", "none")):
+    """Run LAMMPS commands (a string or a deck file path) through the LAMMPS
+    Python module; returns the open lammps instance for extraction."""
+    import os
+    from lammps import lammps
+    lmp = lammps(cmdargs=list(cmdargs))
+    if os.path.isfile(commands):
+        lmp.file(commands)
+    else:
+        lmp.commands_string(commands)
+    return lmp
+
+
+def fix_vector(lmp, fix_id, n):
+    """Global vector of a fix (0-based entries 0..n-1) from a lammps instance."""
+    from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
+    return np.array([lmp.extract_fix(fix_id, LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR, k)
+                     for k in range(n)])
+
+
+def compute_vector(lmp, compute_id):
+    from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
+    return np.array(lmp.numpy.extract_compute(compute_id, LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR))
