@@ -77,9 +77,8 @@ case "$cmd" in
   run)
     install_deps
     build 4Feb2025 build
-    echo "== main job: examples/two-grain (see its README)"
-    cd examples/two-grain && OMP_NUM_THREADS=1 stdbuf -o0 "$top/build/bin/lmp" -in in.two-grain \
-      -var potentials "$top/potentials"
+    echo "== main job: single-aggregate compression, r_agg = 16 r (examples/single-aggregate)"
+    examples/single-aggregate/run.sh 16 1 2
     ;;
   test)
     install_deps

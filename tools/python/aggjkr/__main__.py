@@ -42,8 +42,9 @@ def main(argv=None):
         if a.cmd in ("fit-single", "plot-single"):
             d = readers.read_csv(a.csv, required=("delta_wall", "F_top"))
             res = fit.fit_aggregate_force(d["delta_wall"], d["F_top"], r_agg)
-            print(f"k_agg = {res.values['k_agg']:.4g} ± {res.errors['k_agg']:.2g} N/m, "
-                  f"F_max = {res.values['F_max']:.4g} ± {res.errors['F_max']:.2g} N, "
+            fmax = (f"F_max = {res.values['F_max']:.4g} ± {res.errors['F_max']:.2g} N"
+                    if np.isfinite(res.values["F_max"]) else "F_max not reached in the run")
+            print(f"k_agg = {res.values['k_agg']:.4g} ± {res.errors['k_agg']:.2g} N/m, {fmax}, "
                   f"Y_agg = {res.values['Y_agg']:.4g} ± {res.errors['Y_agg']:.2g} Pa "
                   f"(r_agg = {a.r_agg:g} r; paper: k = {model.k_agg(r_agg):.3g} N/m, "
                   f"F_max = {model.F_max(r_agg):.3g} N, Y = 1.0e6 Pa)")

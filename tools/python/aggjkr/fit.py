@@ -37,8 +37,18 @@ def fit_aggregate_force(delta_wall, force, r_agg, delta_off=None, params=None):
     lin = (x > d_off) & (y < 0.5 * top)
     k0 = np.polyfit(x[lin] - d_off, y[lin], 1)[0] if lin.sum() > 2 else top / (x.max() - d_off)
     f = lambda d, k, Fmax: model.aggregate_force(d, r_agg, p, k=k, Fmax=Fmax, delta_off=d_off)
-    (k, Fmax), cov = curve_fit(f, x, y, p0=[max(k0, 1e-12), max(top, 1e-30)])
-    ek, eF = np.sqrt(np.diag(cov))
+    with np.errstate(all="ignore"):
+        import warnings
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            (k, Fmax), cov = curve_fit(f, x, y, p0=[max(k0, 1e-12), max(top, 1e-30)])
+    ek, eF = np.sqrt(np.abs(np.diag(cov)))
+    plateau = Fmax / k + d_off < x.max()
+    if not plateau:
+        # the run ended on the linear branch: F_max is only a lower bound; refit k alone
+        g = lambda d, k: model.aggregate_force(d, r_agg, p, k=k, Fmax=np.inf, delta_off=d_off)
+        (k,), cov = curve_fit(g, x, y, p0=[k])
+        ek, Fmax, eF = np.sqrt(cov[0, 0]), np.nan, np.nan
     Y = model.yield_stress(k, r_agg)
     return Fit({"k_agg": k, "F_max": Fmax, "Y_agg": Y},
                {"k_agg": ek, "F_max": eF, "Y_agg": Y * ek / k})

@@ -30,9 +30,12 @@ def force_displacement(out, delta_wall, F_top, F_bottom=None, Z_agg=None, fit=No
         ax.plot(d_um, np.asarray(F_bottom) * 1e6, lw=1, label="bottom wall")
     if fit is not None and r_agg is not None:
         d = np.linspace(0, np.max(delta_wall), 400)
-        F = model.aggregate_force(d, r_agg, p, k=fit.values["k_agg"], Fmax=fit.values["F_max"])
-        ax.plot(d * 1e6, F * 1e6, "k--", label=(f"fit: k = {fit.values['k_agg']:.3g} N/m, "
-                                               f"F_max = {fit.values['F_max'] * 1e6:.3g} µN"))
+        Fmax = fit.values["F_max"]
+        F = model.aggregate_force(d, r_agg, p, k=fit.values["k_agg"],
+                                  Fmax=Fmax if np.isfinite(Fmax) else np.inf)
+        label = f"fit: k = {fit.values['k_agg']:.3g} N/m, " + (
+            f"F_max = {Fmax * 1e6:.3g} µN" if np.isfinite(Fmax) else "F_max not reached")
+        ax.plot(d * 1e6, F * 1e6, "k--", label=label)
     ax.set_ylabel("force on wall (µN)")
     ax.legend(fontsize=8)
     if title:

@@ -1,0 +1,234 @@
+"""The Python analysis package (tools/python/aggjkr): the semi-analytic
+model against the paper's statements and hand computations, the numpy JKR
+twin against the C++ header (through LAMMPS), fits, readers, plots, CLI."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+from aggjkr import fit, jkr, model, plots, readers
+from conftest import ICE_FILE, R_GRAIN, new_lammps, place, two_grains
+
+r = R_GRAIN
+
+
+# ---------------------------------------------------------------- model vs paper
+
+@pytest.mark.parametrize("ragg", [32, 64])
+def test_S1_and_S2_cross_twice(ragg):
+    s = np.linspace(0.1501, 0.6399, 20000)
+    c = model.crossings(s, model.P_S1(s, ragg * r), model.P_S2(s, ragg * r))
+    assert len(c) == 2, c
+
+
+def test_small_aggregates_do_not_cross():
+    s = np.linspace(0.1501, 0.6399, 20000)
+    assert len(model.crossings(s, model.P_S1(s, 16 * r), model.P_S2(s, 16 * r))) == 0
+
+
+def test_first_crossing_tends_to_0_45():
+    first = [model.stage_boundaries(n * r)[0] for n in (32, 64, 256, 4096)]
+    assert all(a > b for a, b in zip(first, first[1:]))          # decreasing
+    assert first[-1] == pytest.approx(0.45, abs=0.005)
+    assert model.Z_str(first[-1]) == pytest.approx(4.2, abs=0.1)  # <Z_str> ~ 4
+
+
+def test_order_of_magnitude_estimates():
+    # P_rot ~ 200 (r_agg/32r)^(-3/2) Pa
+    for n in (32, 64, 128):
+        assert model.P_rot(n * r) == pytest.approx(200 * (n / 32) ** -1.5, rel=0.05)
+    assert model.yield_stress(5.0, 32 * r) == pytest.approx(1.0e6, rel=0.01)
+    assert model.P_dyn(0.15, 0.31) == pytest.approx(7.0, rel=0.05)
+    assert model.V_ch(32 * r, 2e-4) == pytest.approx(2 * np.pi * 3.2e-6 / 2e-4)
+
+
+def test_stage1_by_hand():
+    # phi_str = 0.3: ((0.3-0.15)/(0.64-0.3))^2 = (0.15/0.34)^2 = 0.194637...
+    # P_mid(32 r) = 240 Pa -> 46.7128 Pa; at 64 r P_mid = 240 / 2^1.5 = 84.853 Pa
+    assert model.P_S1(0.3, 32 * r) == pytest.approx(240 * (0.15 / 0.34) ** 2, rel=1e-12)
+    assert model.P_S1(0.3, 32 * r) == pytest.approx(46.7128, rel=1e-5)
+    assert model.P_S1(0.3, 64 * r) == pytest.approx(84.8528 * 0.1946367, rel=1e-5)
+
+
+def test_stage2_by_hand():
+    # phi_str = 0.55, r_agg = 32 r = 3.2 um:
+    #   <Z_str> = 6/0.64 * 0.55 = 5.15625
+    #   delta_comp = 0.5 * 6.4 um * (1 - (0.55/0.45)^(-1/3)) = 3.2 um * 0.0647021 = 0.207047 um
+    #   > 1.5 r = 0.15 um, so <delta_agg> = 0.207047 um
+    #   F = 5 N/m * (0.207047 - 0.15) um = 0.285234 uN (below F_max = 5 uN)
+    #   P = 1.2 * 5.15625 * 0.285234e-6 / (4 pi (3.2e-6)^2) * (6.4 - 0.207047)/6.4 * 0.55
+    #     = 1.76484e-6 / 1.28680e-10 * 0.967649 * 0.55 = 13715 * 0.532207 = 7299.4 Pa
+    delta = 3.2e-6 * (1 - (0.55 / 0.45) ** (-1 / 3))
+    assert model.delta_agg(0.55, 3.2e-6) == pytest.approx(delta, rel=1e-12)
+    assert delta == pytest.approx(0.207047e-6, rel=1e-5)
+    F = 5.0 * (delta - 0.15e-6)
+    P = 1.2 * 5.15625 * F / (4 * np.pi * 3.2e-6 ** 2) * (6.4e-6 - delta) / 6.4e-6 * 0.55
+    assert model.P_S2(0.55, 3.2e-6) == pytest.approx(P, rel=1e-12)
+    assert P == pytest.approx(7299.4, rel=1e-4)
+    # below the threshold <delta_agg> is the offset and F = 0
+    assert model.delta_agg(0.40, 3.2e-6) == pytest.approx(1.5 * r)
+    assert model.P_S2(0.40, 3.2e-6) == 0.0
+
+
+def test_stage3_by_hand():
+    # phi = 0.7, r_agg = 32 r: phi3 = 0.3 - 0.02 = 0.28, <Z> = 20 * 0.42 = 8.4
+    #   <delta> = delta0 + 0.5 (2r - delta0) (1 - (0.7/0.64)^(-1/3))
+    c = jkr.Contact.pair(r, 7e9, 0.25, 0.1)
+    d = c.delta0 + 0.5 * (2 * r - c.delta0) * (1 - (0.7 / 0.64) ** (-1 / 3))
+    assert model.Z_grain(0.7, 32 * r) == pytest.approx(8.4)
+    assert model.delta_grain(0.7) == pytest.approx(d, rel=1e-12)
+    P = 1.1 * 8.4 * c.force(d) / (4 * np.pi * r * r) * (2 * r - d) / (2 * r) * 0.7
+    assert model.P_S3(0.7, 32 * r) == pytest.approx(P, rel=1e-12)
+    assert np.isnan(model.P_S3(0.6, 32 * r))      # only beyond jamming
+
+
+def test_aggregate_force_law():
+    ra = 64 * r
+    # k = 10 N/m, F_max = 20 uN, delta_crit = 2 um + 0.15 um
+    assert model.k_agg(ra) == pytest.approx(10.0)
+    assert model.F_max(ra) == pytest.approx(20e-6)
+    assert model.delta_crit(ra) == pytest.approx(2.15e-6)
+    d = np.array([0.1e-6, 1.15e-6, 3e-6])
+    np.testing.assert_allclose(model.aggregate_force(d, ra), [0, 10e-6, 20e-6])
+
+
+def test_parameters_are_overridable():
+    base = model.P_S2(0.55, 3.2e-6)
+    assert model.P_S2(0.55, 3.2e-6, c2=2.4) == pytest.approx(2 * base)
+    p = model.DEFAULT.with_(P_mid32=480.0)
+    assert model.P_S1(0.3, 3.2e-6, p) == pytest.approx(2 * model.P_S1(0.3, 3.2e-6))
+
+
+def test_combined_curve_stages():
+    phi = np.linspace(0.08, 0.9, 500)
+    P, stage = model.pressure(phi, 32 * r)
+    assert set(np.unique(stage)) == {1, 2, 3}
+    assert np.all(np.diff(stage) >= 0)            # stages in order
+
+
+# ---------------------------------------------------------------- numpy JKR = C++
+
+def test_numpy_jkr_table1():
+    p = jkr.Contact.pair(r, 7e9, 0.25, 0.1)
+    w = jkr.Contact.wall(r, 7e9, 0.25, 0.1)
+    assert round(p.delta0 * 1e9, 3) == 1.020 and round(w.delta0 * 1e9, 3) == 1.286
+    assert round(p.a0 * 1e9, 2) == 12.37 and round(w.a0 * 1e9, 2) == 19.64
+    assert round(p.Fc * 1e9, 2) == 47.12 and round(w.Fc * 1e9, 2) == 94.25
+    assert p.break_work / (p.Fc * p.delta0) == pytest.approx(1.2734, abs=5e-5)
+
+
+def test_numpy_jkr_equals_cpp_header():
+    """Forces from pair aggjkr (the C++ header inside LAMMPS) equal the numpy twin."""
+    c = jkr.Contact.pair(r, 7e9, 0.25, 0.1)
+    lmp = new_lammps()
+    two_grains(lmp)
+    place(lmp, 0.5)
+    for s in (4.0, 2.0, 1.0, 0.3, -0.2, -0.5, -0.8):
+        f = place(lmp, s)
+        assert f == pytest.approx(float(c.force(s * c.delta0)), rel=1e-12, abs=1e-13 * c.Fc)
+    lmp.close()
+
+
+# ---------------------------------------------------------------- fits
+
+def test_fit_recovers_aggregate_law():
+    rng = np.random.default_rng(3)
+    ra = 32 * r
+    d = np.linspace(0, 2.5e-6, 400)
+    F = model.aggregate_force(d, ra, k=4.2, Fmax=6e-6) + rng.normal(0, 0.1e-6, d.size)
+    res = fit.fit_aggregate_force(d, F, ra)
+    assert res.values["k_agg"] == pytest.approx(4.2, rel=0.03)
+    assert res.values["F_max"] == pytest.approx(6e-6, rel=0.02)
+    assert abs(res.values["k_agg"] - 4.2) < 4 * res.errors["k_agg"]
+    assert res.values["Y_agg"] == pytest.approx(2 * res.values["k_agg"] / (np.pi * ra))
+
+
+def test_fit_stage1_and_c2_c3():
+    rng = np.random.default_rng(5)
+    ra = 32 * r
+    s = np.linspace(0.2, 0.5, 60)
+    P = model.P_S1(s, ra, P_mid32=300.0, n=1.5) * np.exp(rng.normal(0, 0.05, s.size))
+    res = fit.fit_stage1(s, P, ra)
+    assert res.values["P_mid"] == pytest.approx(300.0, rel=0.05)
+    assert res.values["n"] == pytest.approx(1.5, rel=0.1)
+    s2 = np.linspace(0.5, 1.0, 40)
+    P2 = model.P_S2(s2, ra, c2=1.7) * np.exp(rng.normal(0, 0.05, s2.size))
+    ok = P2 > 0
+    assert fit.fit_c2(s2[ok], P2[ok], ra).values["c2"] == pytest.approx(1.7, rel=0.05)
+    phi = np.linspace(0.66, 0.85, 30)
+    P3 = model.P_S3(phi, ra, c3=0.9) * np.exp(rng.normal(0, 0.05, phi.size))
+    assert fit.fit_c3(phi, P3, ra).values["c3"] == pytest.approx(0.9, rel=0.05)
+
+
+def test_fits_reject_bad_input():
+    with pytest.raises(ValueError):
+        fit.fit_aggregate_force([1e-7, 2e-7], [0.0, 1e-7], 32 * r)
+    with pytest.raises(ValueError):
+        fit.fit_aggregate_force(np.zeros(10), np.zeros(9), 32 * r)
+
+
+# ---------------------------------------------------------------- readers
+
+def test_read_log_and_errors(tmp_path):
+    log = tmp_path / "log.lammps"
+    lmp = new_lammps(str(log))
+    two_grains(lmp)
+    lmp.command("run 0")
+    lmp.close()
+    blocks = readers.read_log(str(log))
+    assert "Step" in blocks[0] and "c_jkr[1]" in blocks[0]
+    empty = tmp_path / "empty.log"
+    empty.write_text("LAMMPS (4 Feb 2025)\nno thermo here\n")
+    with pytest.raises(readers.FormatError, match="no thermo block"):
+        readers.read_log(str(empty))
+
+
+def test_read_csv_errors(tmp_path):
+    good = tmp_path / "f.csv"
+    good.write_text("time,delta_wall,F_top\n0,0,0\n1,2,3\n")
+    d = readers.read_csv(str(good), required=("delta_wall",))
+    assert list(d["F_top"]) == [0, 3]
+    bad = tmp_path / "bad.csv"
+    bad.write_text("time,delta_wall,F_top\n0,0\n")
+    with pytest.raises(readers.FormatError, match="columns"):
+        readers.read_csv(str(bad))
+    with pytest.raises(readers.FormatError, match="missing columns"):
+        readers.read_csv(str(good), required=("Z_agg",))
+
+
+# ---------------------------------------------------------------- plots and CLI
+
+def test_plots_written(tmp_path):
+    d = np.linspace(0, 2e-6, 100)
+    F = model.aggregate_force(d, 32 * r)
+    res = fit.fit_aggregate_force(d, F + 1e-9, 32 * r)
+    out = plots.force_displacement(str(tmp_path / "f.png"), d, F, F, np.full(d.size, 8.0), res,
+                                   32 * r)
+    assert os.path.getsize(out) > 10000
+    out = plots.compression_curve(str(tmp_path / "p.png"), 32 * r, v_wall=0.31)
+    assert os.path.getsize(out) > 10000
+    with pytest.raises(ValueError, match="no data"):
+        plots.force_displacement(str(tmp_path / "x.png"), [], [])
+
+
+def test_cli(tmp_path):
+    env = dict(os.environ)
+    csv = tmp_path / "force.csv"
+    d = np.linspace(0, 1.5e-6, 200)
+    F = model.aggregate_force(d, 16 * r)
+    with open(csv, "w") as f:
+        f.write("time,delta_wall,F_top,F_bottom,Z_agg,grains\n")
+        for x, y in zip(d, F):
+            f.write(f"0,{x},{y},{y},8,2048\n")
+    res = subprocess.run(["/usr/bin/python3", "-m", "aggjkr", "fit-single", str(csv), "--r-agg",
+                          "16"], capture_output=True, text=True, env=env)
+    assert res.returncode == 0, res.stderr
+    assert "k_agg = 2.5" in res.stdout
+    res = subprocess.run(["/usr/bin/python3", "-m", "aggjkr", "model", "--r-agg", "32", "--n",
+                          "50"], capture_output=True, text=True, env=env)
+    assert res.returncode == 0 and res.stdout.startswith("phi,phi_str,P,stage")
+    assert len(res.stdout.splitlines()) == 51
+    res = subprocess.run(["/usr/bin/python3", "-m", "aggjkr", "fit-single", str(tmp_path / "no"),
+                          "--r-agg", "16"], capture_output=True, text=True, env=env)
+    assert res.returncode == 1 and "error" in res.stderr
