@@ -53,6 +53,16 @@ namespace AggJKRCompat {
 #endif
   }
 
+  // reverse communication of a compute's per-atom data (ghost -> owner)
+  template <class Comm, class Requester> inline void reverse_comm_compute(Comm *comm, Requester *c)
+  {
+#if AGGJKR_MODERN_LAMMPS
+    comm->reverse_comm(c);
+#else
+    comm->reverse_comm_compute(c);
+#endif
+  }
+
 }    // namespace AggJKRCompat
 }    // namespace LAMMPS_NS
 

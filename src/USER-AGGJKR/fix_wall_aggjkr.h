@@ -58,6 +58,12 @@ class FixWallAggJKR : public Fix {
   // top-wall position and velocity (dz/dt) at elapsed time t
   double top_position(double t) const;
   double top_velocity(double t) const;
+  // for the aggregate computes: the walls now, the squeeze speed v_wall
+  // (positive when the gap closes) and tau (0 unless squeeze exp)
+  double bottom_now() const { return zlo; }
+  double top_now() const { return top_position(elapsed()); }
+  double wall_speed_now() const { return -top_velocity(elapsed()); }
+  double squeeze_tau() const { return squeeze == EXPONENTIAL ? tau : 0.0; }
 
  protected:
   double zlo, zhi0;       // bottom wall; top wall at creation

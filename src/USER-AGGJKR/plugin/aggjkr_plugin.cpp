@@ -8,6 +8,10 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "compute_agg_contact.h"
+#include "compute_agg_coordination.h"
+#include "compute_agg_section.h"
+#include "compute_agg_velocity.h"
 #include "fix_aggjkr_stats.h"
 #include "fix_wall_aggjkr.h"
 #include "pair_aggjkr.h"
@@ -54,4 +58,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (lammpsplugin_factory2 *) &create_styled<FixAggJKRStats>);
   add(reg, lmp, handle, "fix", "wall/aggjkr", "squeezing walls with the JKR law (USER-AGGJKR)",
       nullptr, (lammpsplugin_factory2 *) &create_styled<FixWallAggJKR>);
+  add(reg, lmp, handle, "compute", "agg/contact", "aggregate-aggregate contacts (USER-AGGJKR)",
+      nullptr, (lammpsplugin_factory2 *) &create_styled<ComputeAggContact>);
+  add(reg, lmp, handle, "compute", "agg/coordination", "grain coordination (USER-AGGJKR)",
+      nullptr, (lammpsplugin_factory2 *) &create_styled<ComputeAggCoordination>);
+  add(reg, lmp, handle, "compute", "agg/section", "phi_sect(z) between the walls (USER-AGGJKR)",
+      nullptr, (lammpsplugin_factory2 *) &create_styled<ComputeAggSection>);
+  add(reg, lmp, handle, "compute", "agg/velocity", "aggregate V_tra and V_rot (USER-AGGJKR)",
+      nullptr, (lammpsplugin_factory2 *) &create_styled<ComputeAggVelocity>);
 }

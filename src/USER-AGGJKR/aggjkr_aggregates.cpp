@@ -1,0 +1,81 @@
+/* ----------------------------------------------------------------------
+   USER-AGGJKR package for LAMMPS
+------------------------------------------------------------------------- */
+
+#include "aggjkr_aggregates.h"
+
+#include "atom.h"
+#include "compute_chunk_atom.h"
+#include "domain.h"
+#include "error.h"
+#include "modify.h"
+
+using namespace LAMMPS_NS;
+
+AggregateCentres::AggregateCentres(LAMMPS *lmp, const std::string &id, const std::string &style) :
+    Pointers(lmp), nchunk(0), ichunk(nullptr), chunk_id(id), who(style), cchunk(nullptr)
+{
+}
+
+void AggregateCentres::init()
+{
+  const int icompute = modify->find_compute(chunk_id);
+  if (icompute < 0)
+    error->all(FLERR,
+               "Compute {}: chunk compute ID '{}' does not exist; define it first, e.g. "
+               "'compute {} all chunk/atom molecule'",
+               who, chunk_id, chunk_id);
+  cchunk = dynamic_cast<ComputeChunkAtom *>(modify->compute[icompute]);
+  if (!cchunk || std::string(modify->compute[icompute]->style) != "chunk/atom")
+    error->all(FLERR, "Compute {}: '{}' is not a compute chunk/atom", who, chunk_id);
+}
+
+int AggregateCentres::compute(int groupbit)
+{
+  nchunk = cchunk->setup_chunks();
+  cchunk->compute_ichunk();
+  ichunk = cchunk->ichunk;
+
+  const int n4 = 8 * nchunk;
+  std::vector<double> local(n4, 0.0), all(n4, 0.0);
+  double **x = atom->x;
+  double **v = atom->v;
+  const double *rmass = atom->rmass;
+  const double *tmass = atom->mass;
+  const int *type = atom->type;
+  const imageint *image = atom->image;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit) || ichunk[i] <= 0) continue;
+    const int c = ichunk[i] - 1;
+    const double m = rmass ? rmass[i] : tmass[type[i]];
+    double u[3];
+    domain->unmap(x[i], image[i], u);
+    double *row = &local[8 * c];
+    row[0] += m;
+    for (int d = 0; d < 3; d++) {
+      row[1 + d] += m * u[d];
+      row[4 + d] += m * v[i][d];
+    }
+    row[7] += 1.0;
+  }
+  MPI_Allreduce(local.data(), all.data(), n4, MPI_DOUBLE, MPI_SUM, world);
+
+  mass.assign(nchunk, 0.0);
+  count.assign(nchunk, 0.0);
+  com.assign(3 * nchunk, 0.0);
+  vcm.assign(3 * nchunk, 0.0);
+  for (int c = 0; c < nchunk; c++) {
+    const double *row = &all[8 * c];
+    mass[c] = row[0];
+    count[c] = row[7];
+    if (row[0] <= 0.0) continue;
+    for (int d = 0; d < 3; d++) {
+      com[3 * c + d] = row[1 + d] / row[0];
+      vcm[3 * c + d] = row[4 + d] / row[0];
+    }
+    // back into the box, as com/chunk does not, so minimum images work
+    domain->remap(&com[3 * c]);
+  }
+  return nchunk;
+}

@@ -1,0 +1,39 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-AGGJKR: centres of mass and velocities of aggregates (chunks of a
+   compute chunk/atom, normally 'molecule'), with positions unwrapped by
+   image flags so an aggregate spanning a periodic boundary stays whole.
+   The same sums as compute com/chunk and vcm/chunk, shared by the
+   package's aggregate computes.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_AGGJKR_AGGREGATES_H
+#define LMP_AGGJKR_AGGREGATES_H
+
+#include "pointers.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class AggregateCentres : protected Pointers {
+ public:
+  AggregateCentres(class LAMMPS *, const std::string &chunk_id, const std::string &who);
+  void init();
+  // recompute for the current step; returns the number of aggregates
+  int compute(int groupbit);
+
+  int nchunk;
+  std::vector<double> mass;       // per aggregate
+  std::vector<double> com, vcm;   // per aggregate, 3 values each (com unwrapped)
+  std::vector<double> count;      // grains per aggregate
+  int *ichunk;                    // per local atom: 1..nchunk, 0 if not in one
+
+ private:
+  std::string chunk_id, who;
+  class ComputeChunkAtom *cchunk;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
