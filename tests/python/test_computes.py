@@ -63,7 +63,7 @@ def test_contacts_across_periodic_boundary():
     c1 = np.array([0.05e-6, 2e-6, 1.5e-6])
     c2 = c1 + np.array([-1.8e-6, 0, 0])
     th = np.radians(35.0)
-    c3 = c1 + 1.9e-6 * np.array([np.sin(th), 0, np.cos(th)])
+    c3 = c1 + 1.9e-6 * np.array([0, np.sin(th), np.cos(th)])
     t = add_aggregate(lmp, 1, 1, c1, PAIR_OFFSETS)
     t = add_aggregate(lmp, t, 2, c2, PAIR_OFFSETS)
     add_aggregate(lmp, t, 3, c3, PAIR_OFFSETS)
