@@ -99,7 +99,9 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
   if (zhi0 <= zlo)
     error->all(FLERR, "Fix wall/aggjkr: top wall zhi = {} must lie above the bottom wall zlo = {}",
                zhi0, zlo);
-  if (zlo < domain->boxlo[2] || zhi0 > domain->boxhi[2])
+  // a wall on the box face is fine, also when printed with rounding
+  const double slack = 1e-12 * domain->zprd;
+  if (zlo < domain->boxlo[2] - slack || zhi0 > domain->boxhi[2] + slack)
     error->all(FLERR,
                "Fix wall/aggjkr: walls at z = {} and {} lie outside the box ({} to {}); "
                "enlarge the box in z or move the walls",

@@ -16,3 +16,11 @@ aggjkr_deck(single_aggregate_short single_aggregate_short.in VARS ${short_vars})
 aggjkr_deck(single_aggregate_short_np2 single_aggregate_short.in NP 2 VARS ${short_vars})
 set_tests_properties(regression.single_aggregate_short regression.single_aggregate_short_np2
   PROPERTIES FIXTURES_REQUIRED deck_data)
+
+# the pile-compression example deck itself, a few hundred steps on a small pile
+add_test(NAME regression.make_pile
+  COMMAND sh -c "mkdir -p ${deck_data} && $<TARGET_FILE:aggjkr-build> pile --n-agg 8 --r-agg 10 --box 5 --seed 2 --out ${deck_data}/pile10.data")
+set_tests_properties(regression.make_pile PROPERTIES LABELS regression FIXTURES_SETUP pile_data)
+aggjkr_deck(pile_smoke pile_smoke.in NP 2 VARS data ${deck_data}/pile10.data
+  example ${PROJECT_SOURCE_DIR}/examples/pile-compression/in.pile-compression)
+set_tests_properties(regression.pile_smoke PROPERTIES FIXTURES_REQUIRED pile_data)

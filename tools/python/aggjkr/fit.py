@@ -37,11 +37,16 @@ def fit_aggregate_force(delta_wall, force, r_agg, delta_off=None, params=None):
     lin = (x > d_off) & (y < 0.5 * top)
     k0 = np.polyfit(x[lin] - d_off, y[lin], 1)[0] if lin.sum() > 2 else top / (x.max() - d_off)
     f = lambda d, k, Fmax: model.aggregate_force(d, r_agg, p, k=k, Fmax=Fmax, delta_off=d_off)
+    # spiky curves (small aggregates) make the kinked least-squares problem
+    # multi-modal: start from the best of a grid of (k, F_max)
+    k0 = max(k0, 1e-12)
+    starts = [(k0 * a, top * b) for a in (0.25, 0.5, 1, 2, 4) for b in (0.5, 0.75, 1.0)]
+    sse = [np.sum((f(x, *s0) - y) ** 2) for s0 in starts]
     with np.errstate(all="ignore"):
         import warnings
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            (k, Fmax), cov = curve_fit(f, x, y, p0=[max(k0, 1e-12), max(top, 1e-30)])
+            (k, Fmax), cov = curve_fit(f, x, y, p0=starts[int(np.argmin(sse))])
     ek, eF = np.sqrt(np.abs(np.diag(cov)))
     plateau = Fmax / k + d_off < x.max()
     if not plateau:
