@@ -21,6 +21,15 @@ ICE_PAIR = jkr.Contact.pair(R_GRAIN, 7e9, 0.25, 0.1, 0.7168)
 ICE_WALL = jkr.Contact.wall(R_GRAIN, 7e9, 0.25, 0.1, 0.7168)
 
 
+def roots_force(contact, s):
+    """F_E at s = delta/delta0 from numpy's polynomial roots, independent of
+    the package's closed form: the largest real root y of 3y^4 - 2y - s, x = y^2."""
+    roots = np.roots([3.0, 0.0, 0.0, -2.0, -s])
+    y = max(z.real for z in roots if abs(z.imag) < 1e-7)
+    x = y * y
+    return contact.Fc * (4 * x ** 3 - 4 * x ** 1.5)
+
+
 def new_lammps(logfile="none"):
     from lammps import lammps
     return lammps(cmdargs=["-nocite", "-log", logfile, "-screen", "none"])

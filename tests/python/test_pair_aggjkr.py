@@ -7,18 +7,13 @@ import pytest
 
 from aggjkr import jkr
 from conftest import (BIN, ICE_FILE, ICE_PAIR, MASS, R_GRAIN, force_on, jkr_stat, new_lammps,
-                      place, read_state, run_lmp, two_grains)
+                      place, read_state, roots_force, run_lmp, two_grains)
 
 D0, FC = ICE_PAIR.delta0, ICE_PAIR.Fc
 
 
 def reference_force(s):
-    """F_E at s = delta/delta0 from numpy's polynomial roots, independent of
-    the closed form: the largest real root y of 3y^4 - 2y - s, x = y^2."""
-    roots = np.roots([3.0, 0.0, 0.0, -2.0, -s])
-    y = max(z.real for z in roots if abs(z.imag) < 1e-7)
-    x = y * y
-    return FC * (4 * x ** 3 - 4 * x ** 1.5)
+    return roots_force(ICE_PAIR, s)
 
 
 def test_force_along_the_branch(lmp):

@@ -8,17 +8,14 @@ import numpy as np
 import pytest
 
 from aggjkr import jkr
-from conftest import BIN, ICE_FILE, ICE_WALL, MASS, R_GRAIN, new_lammps, read_state, run_lmp
+from conftest import (BIN, ICE_FILE, ICE_WALL, R_GRAIN, new_lammps, read_state, roots_force,
+                      run_lmp)
 
 D0, FC = ICE_WALL.delta0, ICE_WALL.Fc
 
 
 def reference_force(s):
-    """F_E at s = delta/delta0 from numpy's polynomial roots (independent)."""
-    roots = np.roots([3.0, 0.0, 0.0, -2.0, -s])
-    y = max(z.real for z in roots if abs(z.imag) < 1e-7)
-    x = y * y
-    return FC * (4 * x ** 3 - 4 * x ** 1.5)
+    return roots_force(ICE_WALL, s)
 
 
 ONE_GRAIN = """
