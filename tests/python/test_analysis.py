@@ -232,3 +232,47 @@ def test_cli(tmp_path):
     res = subprocess.run(["/usr/bin/python3", "-m", "aggjkr", "fit-single", str(tmp_path / "no"),
                           "--r-agg", "16"], capture_output=True, text=True, env=env)
     assert res.returncode == 1 and "error" in res.stderr
+
+
+def test_read_ave_time_vector_from_a_run(tmp_path):
+    """The package's computes through fix ave/time mode vector, read back."""
+    from conftest import ICE_FILE as ice
+    lmp = new_lammps()
+    lmp.commands_string(f"""
+        units si
+        atom_style sphere
+        boundary p p f
+        region box block 0 4e-6 0 4e-6 0 4e-6
+        create_box 1 box
+        fix prop all property/atom mol ghost yes
+        create_atoms 1 single 1e-6 1e-6 1e-6 units box
+        create_atoms 1 single 3e-6 3e-6 3e-6 units box
+        set atom 1 mol 1
+        set atom 2 mol 2
+        set type 1 diameter 2e-7
+        comm_modify vel yes
+        neighbor 2e-8 bin
+        pair_style aggjkr
+        pair_coeff * * {ice} ice
+        fix walls all wall/aggjkr zlo 0 zhi 4e-6
+        compute sect all agg/section walls 8
+        fix out all ave/time 1 1 1 c_sect[*] mode vector file {tmp_path}/section.txt
+        run 2
+        """)
+    lmp.close()
+    blocks = readers.read_ave_time_vector(str(tmp_path / "section.txt"))
+    assert [b[0] for b in blocks] == [0, 1, 2]
+    step, cols = blocks[-1]
+    values = list(cols.values())        # Row, then c_sect[1] (z), c_sect[2]
+    np.testing.assert_allclose(values[0], np.arange(1, 9))
+    np.testing.assert_allclose(values[1], (np.arange(8) + 0.5) * 0.5e-6)
+    with pytest.raises(readers.FormatError):
+        readers.read_ave_time(str(tmp_path / "section.txt"))
+
+
+def test_pile_panels(tmp_path):
+    s = np.linspace(0.2, 0.6, 30)
+    out = plots.pile_panels(str(tmp_path / "pile.png"), s, model.Z_str(s),
+                            model.delta_agg(s, 32 * r), np.full(30, 0.1), np.full(30, 0.12),
+                            np.full(30, 0.1), r_agg=32 * r)
+    assert os.path.getsize(out) > 10000

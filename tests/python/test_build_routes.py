@@ -130,3 +130,35 @@ def test_cmake_in_tree_route(lammps_copy, tmp_path):
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
     enabled = res.stdout.split("Enabled packages:")[1].splitlines()[0]
     assert "USER-AGGJKR" in enabled.replace(";", " ").split()
+
+
+def configure(tmp_path, *args):
+    res = subprocess.run(["cmake", "-S", ROOT, "-B", str(tmp_path / "cfg"), *args],
+                         capture_output=True, text=True)
+    res.stderr = " ".join(res.stderr.split())     # CMake wraps its messages
+    return res
+
+
+def test_wrong_lammps_source_dir_says_what_to_do(tmp_path):
+    res = configure(tmp_path, f"-DLAMMPS_SOURCE_DIR={tmp_path / 'nowhere'}")
+    assert res.returncode != 0
+    assert "is not a LAMMPS source tree" in res.stderr
+    assert "Point LAMMPS_SOURCE_DIR at the top of a LAMMPS tree" in res.stderr
+
+
+def test_unsupported_lammps_version_is_refused(tmp_path):
+    fake = tmp_path / "lammps-old"
+    (fake / "src").mkdir(parents=True)
+    (fake / "cmake").mkdir()
+    (fake / "src" / "version.h").write_text('#define LAMMPS_VERSION "3 Mar 2020"\n')
+    (fake / "cmake" / "CMakeLists.txt").write_text("project(lammps)\n")
+    res = configure(tmp_path, f"-DLAMMPS_SOURCE_DIR={fake}")
+    assert res.returncode != 0
+    assert "20200303" in res.stderr and "not supported" in res.stderr
+    assert "29Sep2021" in res.stderr
+
+
+def test_unknown_debian_version_is_refused(tmp_path):
+    res = configure(tmp_path, "-DAGGJKR_LAMMPS_VERSION=1Jan2019")
+    assert res.returncode != 0
+    assert "unknown LAMMPS version '1Jan2019'" in res.stderr

@@ -82,3 +82,40 @@ def compression_curve(out, r_agg, phi=None, P_top=None, P_bottom=None, v_wall=No
     fig.savefig(out, dpi=120)
     plt.close(fig)
     return out
+
+
+def pile_panels(out, phi_str, Z_str=None, delta_agg=None, V_tra=None, V_rot=None, V_ch=None,
+                r_agg=None, params=None):
+    """<Z_str>, <delta_agg> and V_rot,RMS / V_tra,RMS against phi_str (what
+    examples/pile-compression writes), with the model's <Z_str> and
+    <delta_agg> and the characteristic velocity V_ch."""
+    _nonempty("pile_panels", phi_str)
+    p = params or model.DEFAULT
+    fig, axes = plt.subplots(3, 1, figsize=(6, 8), sharex=True)
+    s = np.asarray(phi_str, dtype=float)
+    grid = np.linspace(max(s.min(), 0.16), max(s.max(), 0.2), 200)
+    if Z_str is not None:
+        axes[0].plot(s, Z_str, "C0.", ms=3, label="run")
+    axes[0].plot(grid, model.Z_str(grid, p), "k--", label=r"$(6/0.64)\,\phi_{\rm str}$")
+    axes[0].set_ylabel(r"$\langle Z_{\rm str}\rangle$")
+    axes[0].legend(fontsize=8)
+    if delta_agg is not None:
+        axes[1].plot(s, np.asarray(delta_agg) / p.r, "C0.", ms=3, label="run")
+    if r_agg is not None:
+        axes[1].plot(grid, model.delta_agg(grid, r_agg, p) / p.r, "k--", label="model")
+    axes[1].set_ylabel(r"$\langle\delta_{\rm agg}\rangle / r_\bullet$")
+    axes[1].legend(fontsize=8)
+    if V_tra is not None:
+        axes[2].plot(s, V_tra, "C3.", ms=3, label=r"$V_{\rm tra,RMS}$")
+    if V_rot is not None:
+        axes[2].plot(s, V_rot, "C0.", ms=3, label=r"$V_{\rm rot,RMS}$")
+    if V_ch is not None:
+        axes[2].plot(s, V_ch, "0.5", ls=":", label=r"$V_{\rm ch}$")
+    axes[2].set_yscale("log")
+    axes[2].set_ylabel("velocity (m/s)")
+    axes[2].set_xlabel(r"$\phi_{\rm str}$")
+    axes[2].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out

@@ -78,6 +78,33 @@ def read_ave_time(path):
     return {c: a[:, k] for k, c in enumerate(cols)}
 
 
+def read_ave_time_vector(path):
+    """A fix ave/time file in mode vector (e.g. c_cont[*], c_sect[*]): a list of
+    (timestep, dict column -> array over rows), one entry per output."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    comments = [l for l in lines if l.startswith("#")]
+    if len(comments) < 3 or "Number-of-rows" not in comments[1]:
+        raise FormatError(f"{path}: not a fix ave/time file in mode vector")
+    cols = comments[2].lstrip("#").split()
+    data = [l for l in lines if l.strip() and not l.startswith("#")]
+    out, k = [], 0
+    while k < len(data):
+        head = data[k].split()
+        if len(head) != 2:
+            raise FormatError(f"{path}: expected 'timestep rows', got '{data[k]}'")
+        step, nrows = int(head[0]), int(head[1])
+        block = [[float(x) for x in l.split()] for l in data[k + 1:k + 1 + nrows]]
+        if len(block) != nrows or any(len(r) != len(cols) for r in block):
+            raise FormatError(f"{path}: block at step {step} does not match {cols}")
+        a = np.array(block)
+        out.append((step, {c: a[:, j] for j, c in enumerate(cols)}))
+        k += 1 + nrows
+    if not out:
+        raise FormatError(f"{path}: no data blocks")
+    return out
+
+
 def run_lammps(commands, cmdargs=("-nocite", "-log", "none", "-screen", "none")):
     """Run LAMMPS commands (a string or a deck file path) through the LAMMPS
     Python module; returns the open lammps instance for extraction."""
