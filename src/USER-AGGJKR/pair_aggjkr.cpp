@@ -76,7 +76,6 @@ PairAggJKR::PairAggJKR(LAMMPS *lmp) : Pair(lmp)
   no_virial_fdotr_compute = 1;
   restartinfo = 1;
   writedata = 1;
-  finitecutflag = 1;
   // contacts persist beyond touch (down to delta_c < 0): fix NEIGH_HISTORY
   // must keep the state of pairs that no longer overlap geometrically
   beyond_contact = 1;

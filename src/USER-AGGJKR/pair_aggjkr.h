@@ -51,7 +51,7 @@ class PairAggJKR : public Pair {
 
   // material of grain type itype (pair_coeff I I); nullptr if not set
   const Material *type_material(int itype) const;
-  // pair contact state of local atom i with neighbor index jj (after a compute)
+  // the contact flags per neighbor pair (firstflag), for agg/coordination
   class FixNeighHistory *history_fix() const { return fix_history; }
 
  protected:
