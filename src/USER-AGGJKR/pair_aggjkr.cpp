@@ -115,7 +115,9 @@ PairAggJKR::~PairAggJKR()
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
+    memory->sfree(pairmat[0]);    // the n x n blocks behind the row pointers
     memory->sfree(pairmat);
+    memory->sfree(fixed_contact[0]);
     memory->destroy(estar);
     memory->destroy(gamma_ij);
     memory->destroy(damping_ij);
