@@ -9,7 +9,6 @@
 #include "error.h"
 #include "fix_wall_aggjkr.h"
 #include "memory.h"
-#include "modify.h"
 #include "update.h"
 #include "utils.h"
 
@@ -43,12 +42,7 @@ ComputeAggSection::~ComputeAggSection()
 
 void ComputeAggSection::init()
 {
-  const int ifix = modify->find_fix(wall_id);
-  if (ifix < 0)
-    error->all(FLERR, "Compute agg/section: fix ID '{}' does not exist; give the ID of the fix "
-               "wall/aggjkr", wall_id);
-  wall = dynamic_cast<FixWallAggJKR *>(modify->fix[ifix]);
-  if (!wall) error->all(FLERR, "Compute agg/section: fix '{}' is not a fix wall/aggjkr", wall_id);
+  wall = FixWallAggJKR::find(lmp, wall_id, "Compute agg/section");
 }
 
 /* row k: height z_k at the middle of the k-th of n equal slices of the gap,

@@ -9,7 +9,6 @@
 #include "error.h"
 #include "fix_wall_aggjkr.h"
 #include "memory.h"
-#include "modify.h"
 #include "update.h"
 #include "utils.h"
 
@@ -53,12 +52,7 @@ ComputeAggVelocity::~ComputeAggVelocity()
 void ComputeAggVelocity::init()
 {
   centres->init();
-  const int ifix = modify->find_fix(wall_id);
-  if (ifix < 0)
-    error->all(FLERR, "Compute agg/velocity: fix ID '{}' does not exist; give the ID of the fix "
-               "wall/aggjkr", wall_id);
-  wall = dynamic_cast<FixWallAggJKR *>(modify->fix[ifix]);
-  if (!wall) error->all(FLERR, "Compute agg/velocity: fix '{}' is not a fix wall/aggjkr", wall_id);
+  wall = FixWallAggJKR::find(lmp, wall_id, "Compute agg/velocity");
 }
 
 void ComputeAggVelocity::evaluate()

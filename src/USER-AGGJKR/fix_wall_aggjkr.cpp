@@ -11,7 +11,9 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "lammps.h"
 #include "memory.h"
+#include "modify.h"
 #include "pair_aggjkr.h"
 #include "update.h"
 #include "utils.h"
@@ -231,6 +233,19 @@ void FixWallAggJKR::check_grains_inside()
                "{} and {}); move the walls or the grains",
                all, (tagint) info[0], info[1], zlo, ztop);
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixWallAggJKR *FixWallAggJKR::find(LAMMPS *lmp, const std::string &id, const std::string &who)
+{
+  const int ifix = lmp->modify->find_fix(id);
+  if (ifix < 0)
+    lmp->error->all(FLERR,
+                    "{}: fix ID '{}' does not exist; give the ID of the fix wall/aggjkr", who, id);
+  auto wall = dynamic_cast<FixWallAggJKR *>(lmp->modify->fix[ifix]);
+  if (!wall) lmp->error->all(FLERR, "{}: fix '{}' is not a fix wall/aggjkr", who, id);
+  return wall;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -20,6 +20,8 @@ FixStyle(wall/aggjkr,FixWallAggJKR);
 
 #include "aggjkr_jkr_law.h"
 
+#include <string>
+
 namespace LAMMPS_NS {
 
 class FixWallAggJKR : public Fix {
@@ -64,6 +66,8 @@ class FixWallAggJKR : public Fix {
   double top_now() const { return top_position(elapsed()); }
   double wall_speed_now() const { return -top_velocity(elapsed()); }
   double squeeze_tau() const { return squeeze == EXPONENTIAL ? tau : 0.0; }
+  // the fix wall/aggjkr with this ID, or an error naming 'who' needs it
+  static FixWallAggJKR *find(class LAMMPS *, const std::string &id, const std::string &who);
 
  protected:
   double zlo, zhi0;       // bottom wall; top wall at creation
