@@ -22,7 +22,7 @@ static constexpr double RAD2DEG = 180.0 / M_PI;
 /* compute ID group agg/contact CHUNK_ID R_AGG [bins N] [dmax D] */
 
 ComputeAggContact::ComputeAggContact(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), centres(nullptr), nbins(9), last_step(-1), nlocal_rows(0)
+    Compute(lmp, narg, arg), centres(nullptr), nbins(9), nlocal_rows(0)
 {
   if (narg < 5)
     error->all(FLERR, "Illegal compute agg/contact command: use 'compute ID group agg/contact "
@@ -72,12 +72,11 @@ void ComputeAggContact::init()
 }
 
 /* pairs of aggregates whose centres lie within 2 r_agg (minimum image in
-   the periodic dimensions); every rank finds the same list */
+   the periodic dimensions); every rank finds the same list. Found afresh
+   at every call: a second 'run 0' at the same step may see moved atoms. */
 
 void ComputeAggContact::find_contacts()
 {
-  if (last_step == update->ntimestep) return;
-  last_step = update->ntimestep;
   const int n = centres->compute(groupbit);
   const double *c = centres->com.data();
   const double L[3] = {domain->xprd, domain->yprd, domain->zprd};

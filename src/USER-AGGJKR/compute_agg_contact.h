@@ -34,7 +34,6 @@ class ComputeAggContact : public Compute {
   class AggregateCentres *centres;
   double r_agg, dmax;
   int nbins;
-  bigint last_step;
   struct Pair {
     int i, j;
     double d, delta, theta;

@@ -20,7 +20,7 @@ using namespace LAMMPS_NS;
 /* compute ID group agg/velocity CHUNK_ID WALL_FIX_ID R_AGG */
 
 ComputeAggVelocity::ComputeAggVelocity(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), centres(nullptr), wall(nullptr), maxrows(0), last_step(-1)
+    Compute(lmp, narg, arg), centres(nullptr), wall(nullptr), maxrows(0)
 {
   if (narg != 6)
     error->all(FLERR, "Illegal compute agg/velocity command: use 'compute ID group agg/velocity "
@@ -57,8 +57,6 @@ void ComputeAggVelocity::init()
 
 void ComputeAggVelocity::evaluate()
 {
-  if (last_step == update->ntimestep) return;
-  last_step = update->ntimestep;
   const int n = centres->compute(groupbit);
   const int *ichunk = centres->ichunk;
 

@@ -35,7 +35,6 @@ class ComputeAggVelocity : public Compute {
   class FixWallAggJKR *wall;
   double r_agg;
   int maxrows;
-  bigint last_step;
   void evaluate();
 };
 

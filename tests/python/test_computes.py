@@ -277,3 +277,32 @@ def test_bad_input(cmds, needle):
         lmp.commands_string(cmds)
     lmp.close()
     assert needle in str(err.value), str(err.value)
+
+
+def test_fresh_values_after_a_change_at_the_same_step():
+    """Two 'run 0' at one timestep with the aggregates moved in between:
+    the computes must report the new configuration, not the first one."""
+    lmp = new_lammps()
+    lmp.commands_string(BOX)
+    c1 = np.array([2e-6, 2e-6, 1.5e-6])
+    t = add_aggregate(lmp, 1, 1, c1, PAIR_OFFSETS)
+    add_aggregate(lmp, t, 2, c1 + [0, 0, 1.9e-6], PAIR_OFFSETS)
+    lmp.commands_string(f"""
+        fix walls all wall/aggjkr zlo 0 zhi 4e-6
+        compute chunk all chunk/atom molecule
+        compute cont all agg/contact chunk {RAGG}
+        compute vel all agg/velocity chunk walls {RAGG}
+        thermo_style custom step c_cont[1] c_vel[1]
+        run 0
+        """)
+    assert compute_vector(lmp, "cont")[0] == 1
+    assert compute_vector(lmp, "vel")[0] == 0.0
+    lmp.commands_string("""
+        group two molecule 2
+        displace_atoms two move 0 0 0.3e-6 units box
+        velocity two set 0.5 0 0
+        run 0
+        """)
+    assert compute_vector(lmp, "cont")[0] == 0
+    assert compute_vector(lmp, "vel")[0] == pytest.approx(0.5 / np.sqrt(2), rel=1e-12)
+    lmp.close()
