@@ -397,14 +397,12 @@ double PairAggJKR::init_one(int i, int j)
   const bool present = type_rmax[i] > 0.0 && type_rmax[j] > 0.0;
   fixed_flag[i][j] = fixed_flag[j][i] =
       present && type_rmin[i] == type_rmax[i] && type_rmin[j] == type_rmax[j];
-  if (present) {
-    fixed_contact[i][j] = fixed_contact[j][i] = pair_contact(i, j, type_rmax[i], type_rmax[j]);
-  }
-
   double cut = 0.0;
   if (present) {
-    // delta0 grows with R*: the largest grains set the largest break distance
+    // the contact of the largest grains: the constants when all grains of
+    // both types are alike, and (delta0 grows with R*) the break distance
     const Contact c = pair_contact(i, j, type_rmax[i], type_rmax[j]);
+    fixed_contact[i][j] = fixed_contact[j][i] = c;
     cut = type_rmax[i] + type_rmax[j] - c.delta_c;
   }
   // the last pair Pair::init() visits: all type pairs are mixed by now
