@@ -436,17 +436,16 @@ void FixWallAggJKR::write_restart(FILE *fp)
   double sums[4];
   MPI_Allreduce(totals, sums, 4, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me == 0) {
-    double list[8] = {elapsed(), sums[0], sums[1], sums[2], sums[3], (double) squeeze, tau,
-                      speed};
+    double list[5] = {elapsed(), sums[0], sums[1], sums[2], sums[3]};
     int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 8, fp);
+    fwrite(list, sizeof(double), 5, fp);
   }
 }
 
 void FixWallAggJKR::restart(char *buf)
 {
-  double list[8];
+  double list[5];
   memcpy(list, buf, sizeof(list));
   t_ref = list[0];
   step_ref = update->ntimestep;
