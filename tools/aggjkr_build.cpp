@@ -246,33 +246,27 @@ Packing make_rbd(long count, double R, double L, Random &rng)
     const int cx = (int) (x / cell), cy = (int) (y / cell);
     double zstop = R;    // the floor
     int hit = -1;
-    for (int ix = -1; ix <= 1; ix++)
-      for (int iy = -1; iy <= 1; iy++) {
-        const int gx = ((cx + ix) % nc + nc) % nc, gy = ((cy + iy) % nc + nc) % nc;
-        for (int j : grid[(size_t) gx * nc + gy]) {
-          double dx = x - pk.centres[j].x, dy = y - pk.centres[j].y;
-          dx -= L * std::round(dx / L);    // nearest periodic image
-          dy -= L * std::round(dy / L);
-          const double h2 = dx * dx + dy * dy;
-          if (h2 >= D2) continue;
-          const double z = pk.centres[j].z + std::sqrt(D2 - h2);
-          if (z > zstop) {
-            zstop = z;
-            hit = j;
-          }
-        }
+    // the highest point where the falling sphere meets placed sphere j
+    auto consider = [&](int j) {
+      double dx = x - pk.centres[j].x, dy = y - pk.centres[j].y;
+      dx -= L * std::round(dx / L);    // nearest periodic image
+      dy -= L * std::round(dy / L);
+      const double h2 = dx * dx + dy * dy;
+      if (h2 >= D2) return;
+      const double z = pk.centres[j].z + std::sqrt(D2 - h2);
+      if (z > zstop) {
+        zstop = z;
+        hit = j;
       }
-    if (nc < 3) {    // tiny boxes: the 3x3 stencil wraps onto itself, search all
-      for (long j = 0; j < k; j++) {
-        double dx = x - pk.centres[j].x, dy = y - pk.centres[j].y;
-        dx -= L * std::round(dx / L);
-        dy -= L * std::round(dy / L);
-        const double h2 = dx * dx + dy * dy;
-        if (h2 < D2 && pk.centres[j].z + std::sqrt(D2 - h2) > zstop) {
-          zstop = pk.centres[j].z + std::sqrt(D2 - h2);
-          hit = (int) j;
+    };
+    if (nc >= 3) {
+      for (int ix = -1; ix <= 1; ix++)
+        for (int iy = -1; iy <= 1; iy++) {
+          const int gx = ((cx + ix) % nc + nc) % nc, gy = ((cy + iy) % nc + nc) % nc;
+          for (int j : grid[(size_t) gx * nc + gy]) consider(j);
         }
-      }
+    } else {    // tiny boxes: a 3x3 stencil would wrap onto itself, search all
+      for (long j = 0; j < k; j++) consider((int) j);
     }
     pk.centres.push_back({x, y, zstop});
     grid[(size_t) cx * nc + cy].push_back((int) k);

@@ -36,8 +36,9 @@ int AggregateCentres::compute(int groupbit)
   cchunk->compute_ichunk();
   ichunk = cchunk->ichunk;
 
-  const int n4 = 8 * nchunk;
-  std::vector<double> local(n4, 0.0), all(n4, 0.0);
+  // per aggregate: mass, 3 mass-weighted positions, 3 momenta, grain count
+  const int nsums = 8 * nchunk;
+  std::vector<double> local(nsums, 0.0), all(nsums, 0.0);
   double **x = atom->x;
   double **v = atom->v;
   const double *rmass = atom->rmass;
@@ -59,7 +60,7 @@ int AggregateCentres::compute(int groupbit)
     }
     row[7] += 1.0;
   }
-  MPI_Allreduce(local.data(), all.data(), n4, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(local.data(), all.data(), nsums, MPI_DOUBLE, MPI_SUM, world);
 
   mass.assign(nchunk, 0.0);
   count.assign(nchunk, 0.0);
