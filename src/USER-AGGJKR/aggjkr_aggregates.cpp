@@ -46,8 +46,13 @@ int AggregateCentres::compute(int groupbit)
   const int *type = atom->type;
   const imageint *image = atom->image;
   const int *mask = atom->mask;
+  bigint outside = 0;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit) || ichunk[i] <= 0) continue;
+    if (!(mask[i] & groupbit)) continue;
+    if (ichunk[i] <= 0) {
+      outside++;
+      continue;
+    }
     const int c = ichunk[i] - 1;
     const double m = rmass ? rmass[i] : tmass[type[i]];
     double u[3];
@@ -61,6 +66,16 @@ int AggregateCentres::compute(int groupbit)
     row[7] += 1.0;
   }
   MPI_Allreduce(local.data(), all.data(), nsums, MPI_DOUBLE, MPI_SUM, world);
+  // a grain in no aggregate is left out of every sum: the statistics would
+  // be silently those of a different pile
+  bigint outside_all = 0;
+  MPI_Allreduce(&outside, &outside_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (outside_all)
+    error->all(FLERR,
+               "Compute {}: {} grain(s) of the group belong to no aggregate of compute {} "
+               "(molecule ID 0?): read the data file's Molecules section with 'read_data FILE "
+               "fix MOLFIX NULL Molecules', or build the pile with aggjkr-build",
+               who, outside_all, chunk_id);
 
   mass.assign(nchunk, 0.0);
   count.assign(nchunk, 0.0);

@@ -41,12 +41,14 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
 
   const std::string usage =
       "fix ID group wall/aggjkr zlo Z0 zhi Z1 [squeeze exp TAU | squeeze velocity V | "
-      "squeeze none] [material E nu gamma C_D]";
+      "squeeze none] [material E nu gamma C_D] [resume yes|no]";
   bool have_lo = false, have_hi = false;
   squeeze = NONE;
   tau = speed = 0.0;
   own_material = false;
   mat_E = mat_nu = mat_gamma = mat_damping = 0.0;
+  resume = false;
+  restored = false;
 
   int iarg = 3;
   while (iarg < narg) {
@@ -94,6 +96,13 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
                    "fix wall/aggjkr material needs E > 0, -1 < nu < 0.5, gamma >= 0, C_D >= 0");
       own_material = true;
       iarg += 5;
+    } else if (key == "resume") {
+      if (iarg + 2 > narg) error->all(FLERR, "resume needs yes or no: {}", usage);
+      const std::string value = arg[iarg + 1];
+      if (value != "yes" && value != "no")
+        error->all(FLERR, "resume takes yes or no, not '{}': {}", value, usage);
+      resume = value == "yes";
+      iarg += 2;
     } else
       error->all(FLERR, "Unknown fix wall/aggjkr keyword '{}': {}", key, usage);
   }
@@ -161,6 +170,13 @@ int FixWallAggJKR::setmask()
 
 void FixWallAggJKR::init()
 {
+  if (resume && !restored)
+    error->all(FLERR,
+               "Fix wall/aggjkr {}: 'resume yes', but no state of a fix wall/aggjkr with ID {} was "
+               "read from a restart file: the file was written by another deck, or the fix ID "
+               "changed. Give a restart file written with this fix, or drop 'resume yes' to "
+               "start the squeeze anew",
+               id, id);
   pair = dynamic_cast<PairAggJKR *>(force->pair_match("aggjkr", 1));
   if (!own_material) {
     if (!pair)
@@ -453,6 +469,7 @@ void FixWallAggJKR::restart(char *buf)
   for (int k = 0; k < 4; k++) totals[k] = comm->me == 0 ? list[1 + k] : 0.0;
   checked_start = true;    // a continued run, not a start
   have_prev = false;
+  restored = true;
 }
 
 /* ----------------------------------------------------------------------

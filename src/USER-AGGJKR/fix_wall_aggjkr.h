@@ -74,6 +74,7 @@ class FixWallAggJKR : public Fix {
   Squeeze squeeze;
   double tau, speed;      // exp time scale; constant speed (positive: down)
   bool own_material;
+  bool resume, restored;    // must continue from restart state; that state was read
   double mat_E, mat_nu, mat_gamma, mat_damping;
   class PairAggJKR *pair;
 

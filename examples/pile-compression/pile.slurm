@@ -1,0 +1,26 @@
+#!/bin/bash
+# Compress a hierarchical pile across batch-queue limits: each job runs the
+# deck until 10 minutes before its time limit, writes pile.restart.STEP and
+# resubmits itself, until the pile reaches phi_end. Submit once from the
+# run directory:   sbatch pile.slurm
+#SBATCH --job-name=pile32
+#SBATCH --ntasks=256
+#SBATCH --cpus-per-task=1
+#SBATCH --time=24:00:00
+#SBATCH --output=slurm-%j.out
+set -euo pipefail
+LMP=${LMP:-lmp}
+DECK=${DECK:-in.pile-compression}
+VARS=${VARS:-"-var data pile32.data -var ragg 32 -var tau 2e-4 -var phi_end 0.6"}
+WALLTIME=${WALLTIME:-23:50:00}       # the run stops itself here, leaving time to write
+
+newest=$(ls -1 pile.restart.* 2>/dev/null | sort -t. -k3 -n | tail -1 || true)
+resume=${newest:+-var restart $newest}
+srun "$LMP" -in "$DECK" $VARS $resume -var walltime "$WALLTIME" -log "log.lammps.$SLURM_JOB_ID"
+
+# the deck prints this line when fix halt stopped it at phi_end
+if grep -q "Fix halt condition for fix-id stop met" "log.lammps.$SLURM_JOB_ID"; then
+  echo "phi_end reached"
+else
+  sbatch "$0"
+fi

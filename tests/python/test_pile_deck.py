@@ -1,0 +1,128 @@
+"""examples/pile-compression/in.pile-compression as a batch user runs it:
+resumed from its own restart file, it continues the straight run (squeeze,
+totals, counters, output rows), and bad input stops it with a message."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+from aggjkr import readers
+from conftest import BIN, LMP, MPIRUN, POTENTIALS, ROOT, new_lammps
+
+DECK = os.path.join(ROOT, "examples", "pile-compression", "in.pile-compression")
+# a small pile whose top aggregate touches the top wall at once; tau is
+# short so that the wall does work and contacts form within a few hundred steps
+VARS = dict(ragg=10, tau=1e-6, every=100, snapshots=300, balance_every=100,
+            potentials=POTENTIALS)
+OUTPUTS = ("compression.txt", "totals.txt", "angles.txt", "section.txt")
+
+
+@pytest.fixture(scope="module")
+def pile(tmp_path_factory):
+    d = tmp_path_factory.mktemp("pile")
+    path = str(d / "pile10.data")
+    subprocess.run([os.path.join(BIN, "aggjkr-build"), "pile", "--n-agg", "8", "--r-agg", "10",
+                    "--box", "5", "--seed", "2", "--out", path], check=True, capture_output=True)
+    return path
+
+
+def run_deck(workdir, np_ranks=2, **extra):
+    v = dict(VARS, **extra)
+    cmd = ["stdbuf", "-o0", LMP, "-nocite", "-in", DECK, "-log", "log.lammps"]
+    for k, val in v.items():
+        cmd += ["-var", k, str(val)]
+    if np_ranks > 1:
+        cmd = [MPIRUN, "-np", str(np_ranks), "--allow-run-as-root", "--oversubscribe"] + cmd
+    res = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True,
+                         env=dict(os.environ, OMP_NUM_THREADS="1"))
+    return res.returncode, res.stdout + res.stderr
+
+
+def rows(path):
+    """Data rows of a fix ave/time file as text; a resumed run repeats the
+    fix's header comments, which are not rows."""
+    with open(path) as f:
+        return [l for l in f.read().splitlines() if l.strip() and not l.startswith("#")]
+
+
+def restart_state(path):
+    lmp = new_lammps()
+    lmp.command(f"read_restart {path}")
+    lmp.command("fix mol all property/atom mol ghost yes")
+    tag = lmp.numpy.extract_atom("id")
+    order = np.argsort(tag)
+    x = np.array(lmp.numpy.extract_atom("x"))[order]
+    v = np.array(lmp.numpy.extract_atom("v"))[order]
+    lmp.close()
+    return x, v
+
+
+def test_resume_continues_the_straight_run(pile, tmp_path):
+    straight, split = tmp_path / "straight", tmp_path / "split"
+    straight.mkdir()
+    split.mkdir()
+    rc, out = run_deck(straight, data=pile, steps=600)
+    assert rc == 0, out
+    rc, out = run_deck(split, data=pile, steps=300)
+    assert rc == 0, out
+    rc, out = run_deck(split, data=pile, steps=300, restart="pile.restart.300")
+    assert rc == 0, out
+
+    # the top wall did work and grain contacts formed and broke: the
+    # comparison below covers a squeeze in progress, not a pile at rest
+    tot = readers.read_ave_time(str(straight / "totals.txt"))
+    assert tot["f_pile_walls[10]"][-1] > 0 and tot["c_jkr[3]"][-1] > 0
+
+    for name in OUTPUTS:
+        a, b = rows(straight / name), rows(split / name)
+        if name in ("compression.txt", "totals.txt"):
+            steps = [int(r.split()[0]) for r in b]
+            assert steps == list(range(0, 601, 100)), f"{name}: rows for steps {steps}"
+        # every row, printed to 6 digits, as in the straight run
+        assert a == b, name
+    # the dump of aggregate contacts: one block per snapshot step, no repeats
+    for d in (straight, split):
+        with open(d / "contacts.dump") as f:
+            blocks = f.read().count("ITEM: TIMESTEP")
+        assert blocks == 3
+    # the state at the end agrees to round-off: the restart re-orders atoms
+    # and ghosts, so forces are summed in another order (about 1e-16 each
+    # step), which grows over the 300 steps after the restart
+    xa, va = restart_state(straight / "pile.restart.600")
+    xb, vb = restart_state(split / "pile.restart.600")
+    assert np.abs(xa - xb).max() < 1e-12 * 1e-7
+    assert np.abs(va - vb).max() < 1e-9 * np.abs(va).max()
+
+
+def test_restart_of_another_deck_is_refused(pile, tmp_path):
+    lmp = new_lammps()
+    lmp.commands_string(f"""
+units si
+atom_style sphere
+boundary p p f
+fix mol all property/atom mol ghost yes
+read_data {pile} fix mol NULL Molecules
+write_restart {tmp_path / 'other.restart'}
+""")
+    lmp.close()
+    rc, out = run_deck(tmp_path, np_ranks=1, restart="other.restart", steps=10)
+    assert rc != 0
+    assert "resume yes" in out and "pile_walls" in out and "another deck" in out
+
+
+def test_data_without_molecules_is_refused(pile, tmp_path):
+    with open(pile) as f:
+        text = f.read()
+    bare = tmp_path / "bare.data"
+    bare.write_text(text[:text.index("Molecules")])
+    rc, out = run_deck(tmp_path, np_ranks=1, data=str(bare), steps=10)
+    assert rc != 0
+    assert "belong to no aggregate" in out and "Molecules" in out
+
+
+def test_phi_end_below_the_start_is_refused(pile, tmp_path):
+    rc, out = run_deck(tmp_path, np_ranks=1, data=pile, phi_end=0.05, steps=10)
+    assert rc != 0
+    assert "ERROR: phi_end = 0.05 is not above phi" in out
+    assert not os.path.exists(tmp_path / "compression.txt")
