@@ -64,11 +64,13 @@ build() {
   local version=$1 dir=$2
   echo "== building LAMMPS $version with USER-AGGJKR in $dir"
   local start=$SECONDS
+  # the logs live in the build directory, never in the source tree
+  mkdir -p "$dir"
   cmake -S "$top" -B "$dir" -DAGGJKR_LAMMPS_VERSION="$version" \
-    ${LAMMPS_SOURCE_DIR:+-DLAMMPS_SOURCE_DIR="$LAMMPS_SOURCE_DIR"} > "$dir.configure.log" 2>&1 ||
-    { cat "$dir.configure.log"; exit 1; }
-  cmake --build "$dir" -j "$jobs" > "$dir.build.log" 2>&1 ||
-    { grep -E "error|Error" -A3 "$dir.build.log" | head -60; echo "(full log: $dir.build.log)"; exit 1; }
+    ${LAMMPS_SOURCE_DIR:+-DLAMMPS_SOURCE_DIR="$LAMMPS_SOURCE_DIR"} > "$dir/configure.log" 2>&1 ||
+    { cat "$dir/configure.log"; exit 1; }
+  cmake --build "$dir" -j "$jobs" > "$dir/build.log" 2>&1 ||
+    { grep -E "error|Error" -A3 "$dir/build.log" | head -60; echo "(full log: $dir/build.log)"; exit 1; }
   echo "== built in $((SECONDS - start)) s: $dir/bin/lmp"
 }
 
@@ -87,7 +89,10 @@ case "$cmd" in
     ctest --test-dir build --output-on-failure -j "$jobs" || status=1
     if [ -z "${LAMMPS_SOURCE_DIR:-}" ]; then
       build 29Sep2021 build-29Sep2021
-      ctest --test-dir build-29Sep2021 --output-on-failure -j "$jobs" -L 'regression|unit' || status=1
+      ctest --test-dir build-29Sep2021 --output-on-failure -j "$jobs" || status=1
+    else
+      echo "== LAMMPS_SOURCE_DIR is set: skipping the LAMMPS 29Sep2021 build and its tests" \
+        "(unset it to test the oldest supported version too)"
     fi
     exit $status
     ;;

@@ -3,7 +3,12 @@
   fit-single CSV --r-agg N          fit the section-4 law to a single-aggregate run
   plot-single CSV --r-agg N --out PNG   force-displacement plot with the fit
   model --r-agg N [--phi-min A --phi-max B --n K]   the model on a phi grid as CSV
-  plot-model --r-agg N --out PNG [--v-wall V]       the compression-curve model
+  plot-model --r-agg N --out PNG [--tau T | --v-wall V] [--n-agg N --box B]
+                                    the compression-curve model, shaded below the
+                                    dynamic pressure of an exp squeeze (tau) or of
+                                    a constant-speed one (v_wall)
+  pile-report DIR --r-agg N --out OUTDIR   the paper's figure set and a summary
+                                    table from a run of examples/pile-compression
 
 CSV is what examples/single-aggregate writes (delta_wall, F_top, F_bottom,
 Z_agg); --r-agg is in grain radii (0.1 um).
@@ -34,7 +39,15 @@ def main(argv=None):
     s = sub.add_parser("plot-model")
     s.add_argument("--r-agg", type=float, required=True)
     s.add_argument("--out", required=True)
-    s.add_argument("--v-wall", type=float, default=None)
+    g = s.add_mutually_exclusive_group()
+    g.add_argument("--v-wall", type=float, default=None, help="constant wall speed (m/s)")
+    g.add_argument("--tau", type=float, default=None, help="exp squeeze time scale (s)")
+    s.add_argument("--n-agg", type=int, default=200, help="aggregates in the pile (for --tau)")
+    s.add_argument("--box", type=float, default=12.0, help="box side in r_agg (for --tau)")
+    s = sub.add_parser("pile-report")
+    s.add_argument("dir")
+    s.add_argument("--r-agg", type=float, required=True)
+    s.add_argument("--out", required=True)
     a = ap.parse_args(argv)
     r = model.DEFAULT.r
     r_agg = a.r_agg * r
@@ -62,8 +75,16 @@ def main(argv=None):
                            model.P_S3(phi, r_agg)):
                 print(",".join(f"{v:.6g}" for v in row))
         elif a.cmd == "plot-model":
-            plots.compression_curve(a.out, r_agg, v_wall=a.v_wall)
+            if a.tau is not None:
+                h = model.solid_height(a.n_agg, r_agg, a.box * r_agg)
+                plots.compression_curve(a.out, r_agg, tau=a.tau, solid_height=h)
+            else:
+                plots.compression_curve(a.out, r_agg, v_wall=a.v_wall)
             print(f"wrote {a.out}")
+        elif a.cmd == "pile-report":
+            from . import pile_report
+            for path in pile_report.report(a.dir, a.r_agg, a.out):
+                print(f"wrote {path}")
     except (readers.FormatError, ValueError, OSError) as e:
         print(f"aggjkr: error: {e}", file=sys.stderr)
         return 1

@@ -231,6 +231,20 @@ def v_wall_exp(L_z, tau):
     return np.asarray(L_z) / tau
 
 
+def solid_height(n_agg, r_agg, box_side, params=None, **kw):
+    """L_z phi: the height of the grains' volume spread over the box floor,
+    constant during a squeeze, so that L_z = h / phi."""
+    p = _p(params, kw)
+    return n_agg * p.phi_agg * (4.0 / 3.0) * np.pi * r_agg ** 3 / box_side ** 2
+
+
+def P_dyn_exp(phi, tau, solid_height, params=None, **kw):
+    """P_dyn of an exp squeeze: v_wall = L_z / tau = h / (phi tau), so
+    1/2 rho phi v^2 = rho h^2 / (2 phi tau^2) falls as 1/phi."""
+    phi = np.asarray(phi, dtype=float)
+    return P_dyn(phi, v_wall_exp(solid_height / phi, tau), params, **kw)
+
+
 def V_ch(r_agg, tau):
     """Characteristic velocity 2 pi r_agg / tau_comp."""
     return 2.0 * np.pi * np.asarray(r_agg) / tau

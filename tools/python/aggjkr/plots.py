@@ -51,10 +51,12 @@ def force_displacement(out, delta_wall, F_top, F_bottom=None, Z_agg=None, fit=No
 
 
 def compression_curve(out, r_agg, phi=None, P_top=None, P_bottom=None, v_wall=None,
-                      params=None, title=None):
+                      tau=None, solid_height=None, params=None, title=None):
     """P against phi: data (if given), the three stage formulas and the combined
-    model; log pressure axis; the region where P is below the dynamic
-    pressure 1/2 rho phi v_wall^2 shaded."""
+    model; log pressure axis; the region below the dynamic pressure
+    1/2 rho phi v_wall^2 shaded, for a constant speed v_wall (rising with
+    phi) or for an exp squeeze of time scale tau (v_wall = L_z/tau, falling
+    as 1/phi; needs the pile's solid_height = L_z phi)."""
     p = params or model.DEFAULT
     fig, ax = plt.subplots(figsize=(6, 4))
     grid = np.linspace(p.phi_min * p.phi_agg * 1.001, 0.9, 800)
@@ -69,9 +71,16 @@ def compression_curve(out, r_agg, phi=None, P_top=None, P_bottom=None, v_wall=No
         ax.plot(phi, P_top, "C3.", ms=2, label=r"$P_{\rm top}$")
         if P_bottom is not None:
             ax.plot(phi, P_bottom, "C1.", ms=2, label=r"$P_{\rm bottom}$")
+    if v_wall is not None and tau is not None:
+        raise ValueError("compression_curve: give v_wall (constant speed) or tau (exp), not both")
     if v_wall is not None:
         ax.fill_between(grid, 1e-3, model.P_dyn(grid, v_wall, p), color="0.85",
-                        label="dynamic pressure")
+                        label=f"dynamic pressure, v_wall = {v_wall:g} m/s")
+    if tau is not None:
+        if solid_height is None:
+            raise ValueError("compression_curve: an exp squeeze needs solid_height = L_z phi")
+        ax.fill_between(grid, 1e-3, model.P_dyn_exp(grid, tau, solid_height, p), color="0.85",
+                        label=f"dynamic pressure, exp squeeze tau = {tau:g} s")
     ax.set_yscale("log")
     ax.set_ylim(1.0, 1e9)
     ax.set_xlabel(r"filling factor $\phi$")

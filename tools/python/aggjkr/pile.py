@@ -1,0 +1,243 @@
+"""What examples/pile-compression writes, read back and checked, and the
+numbers of the pile report (python3 -m aggjkr pile-report).
+
+Files of a run directory (all but compression.txt are optional for load(),
+pile-report needs them all):
+
+    compression.txt   fix ave/time: step, time, L_z, phi, P_top, P_bottom,
+                      <Z_str>, <delta_agg>, V_tra,RMS, V_rot,RMS, V_ch, <Z>, <Z_agg>
+    totals.txt        fix ave/time: contact counters, energies, load balance
+    angles.txt        fix ave/time mode vector: compute agg/contact's array
+    section.txt       fix ave/time mode vector: compute agg/section's array
+    contacts.dump     dump local: aggregate I, J, d_agg, delta_agg, angle
+    snapshot.STEP.dump[.gz]   dump custom: id mol x y z radius
+
+Columns are taken by position, so the report does not depend on the ID of
+the wall fix. A resumed run repeats the header comments of the ave/time
+files; a row that appears twice (a job killed after its last restart file,
+then resumed from it) is kept once, the later copy.
+"""
+import glob
+import gzip
+import os
+import re
+import warnings
+
+import numpy as np
+
+from . import model
+from .readers import FormatError, read_ave_time, read_ave_time_vector
+
+CURVE_COLUMNS = ("step", "time", "L_z", "phi", "P_top", "P_bottom", "Z_str", "delta_agg",
+                 "V_tra", "V_rot", "V_ch", "Z", "Z_agg")
+TOTALS_COLUMNS = ("step", "formed", "broken", "E_damp", "E_break", "W_top", "E_damp_wall",
+                  "E_break_wall", "imbalance_after", "imbalance_before")
+ANGLE_COLUMNS = ("row", "theta1", "theta2", "fraction", "isotropic", "delta_grid", "cdf")
+CONTACT_COLUMNS = ("I", "J", "d_agg", "delta_agg", "angle")
+
+
+def _positional(path, table, names):
+    cols = list(table)
+    if len(cols) != len(names):
+        raise FormatError(f"{path}: {len(cols)} columns, expected {len(names)} ({', '.join(names)})")
+    out = {n: table[c] for n, c in zip(names, cols)}
+    step = out["step"]
+    # keep the last copy of each step, in step order
+    _, last = np.unique(step[::-1], return_index=True)
+    keep = np.sort(len(step) - 1 - last)
+    if len(keep) != len(step):
+        warnings.warn(f"{path}: {len(step) - len(keep)} repeated step(s), the later copy kept")
+    order = keep[np.argsort(step[keep], kind="stable")]
+    return {n: v[order] for n, v in out.items()}
+
+
+def _need(path):
+    if not os.path.isfile(path):
+        raise FormatError(f"{path}: missing (is this a run directory of in.pile-compression?)")
+    if os.path.getsize(path) == 0:
+        raise FormatError(f"{path}: empty")
+    return path
+
+
+def read_curve(path):
+    return _positional(path, read_ave_time(_need(path)), CURVE_COLUMNS)
+
+
+def read_totals(path):
+    return _positional(path, read_ave_time(_need(path)), TOTALS_COLUMNS)
+
+
+def _vector_blocks(path, names):
+    blocks = read_ave_time_vector(_need(path))
+    seen = {}
+    for step, table in blocks:
+        cols = list(table)
+        if names is not None and len(cols) != len(names):
+            raise FormatError(f"{path}: block at step {step} has {len(cols)} columns, "
+                              f"expected {len(names)}")
+        seen[step] = {n: table[c] for n, c in zip(names or cols, cols)}
+    return sorted(seen.items())
+
+
+def read_angles(path):
+    return _vector_blocks(path, ANGLE_COLUMNS)
+
+
+def read_section(path):
+    """[(step, {'row', 'z', 'phi_sect'})]: compute agg/section's bins."""
+    return _vector_blocks(path, ("row", "z", "phi_sect"))
+
+
+def _open(path):
+    return gzip.open(path, "rt") if path.endswith(".gz") else open(path)
+
+
+def read_dump(path):
+    """All blocks of a LAMMPS text dump (custom or local, optionally .gz):
+    [(step, box (3x2 array), {column: array})]."""
+    with _open(_need(path)) as f:
+        lines = f.read().splitlines()
+    out, k = [], 0
+    while k < len(lines):
+        if lines[k] != "ITEM: TIMESTEP":
+            raise FormatError(f"{path}:{k + 1}: expected 'ITEM: TIMESTEP'")
+        try:
+            step = int(lines[k + 1])
+            n = int(lines[k + 3])
+            box = np.array([[float(v) for v in lines[k + 5 + d].split()[:2]] for d in range(3)])
+            cols = lines[k + 8].split()[2:]
+        except (IndexError, ValueError):
+            raise FormatError(f"{path}: truncated or malformed header at line {k + 1}")
+        body = lines[k + 9:k + 9 + n]
+        if len(body) != n:
+            raise FormatError(f"{path}: step {step} has {len(body)} of {n} rows (truncated)")
+        a = np.array([[float(v) for v in l.split()] for l in body]).reshape(n, len(cols))
+        out.append((step, box, {c: a[:, j] for j, c in enumerate(cols)}))
+        k += 9 + n
+    if not out:
+        raise FormatError(f"{path}: no dump blocks")
+    return out
+
+
+def read_contacts(path):
+    """[(step, {'I','J','d_agg','delta_agg','angle'})], one entry per step."""
+    seen = {}
+    for step, _, table in read_dump(path):
+        cols = list(table)
+        if len(cols) != len(CONTACT_COLUMNS):
+            raise FormatError(f"{path}: {len(cols)} columns, expected {CONTACT_COLUMNS}")
+        seen[step] = {n: table[c] for n, c in zip(CONTACT_COLUMNS, cols)}
+    return sorted(seen.items())
+
+
+def snapshot_files(directory):
+    """{step: path} of snapshot.STEP.dump or snapshot.STEP.dump.gz."""
+    out = {}
+    for p in glob.glob(os.path.join(directory, "snapshot.*.dump*")):
+        m = re.match(r"snapshot\.(\d+)\.dump(\.gz)?$", os.path.basename(p))
+        if m:
+            out[int(m.group(1))] = p
+    return dict(sorted(out.items()))
+
+
+def read_snapshot(path):
+    step, box, t = read_dump(path)[-1]
+    for c in ("mol", "x", "y", "z", "radius"):
+        if c not in t:
+            raise FormatError(f"{path}: no column '{c}' (dump custom ... id mol x y z radius)")
+    return step, box, t
+
+
+class Run:
+    """A run directory of in.pile-compression, every file read and checked."""
+
+    def __init__(self, directory, require_all=True):
+        self.directory = directory
+        j = lambda name: os.path.join(directory, name)
+        self.curve = read_curve(j("compression.txt"))
+        if len(self.curve["step"]) < 3:
+            raise FormatError(f"{j('compression.txt')}: {len(self.curve['step'])} rows, too few "
+                              "for a compression curve")
+        optional = {"totals": (read_totals, "totals.txt"), "angles": (read_angles, "angles.txt"),
+                    "section": (read_section, "section.txt"),
+                    "contacts": (read_contacts, "contacts.dump")}
+        for attr, (reader, name) in optional.items():
+            if require_all or os.path.exists(j(name)):
+                setattr(self, attr, reader(j(name)))
+            else:
+                setattr(self, attr, None)
+        self.snapshots = snapshot_files(directory)
+        if require_all and not self.snapshots:
+            raise FormatError(f"{directory}: no snapshot.STEP.dump files")
+
+    def at_step(self, step, key):
+        """Value of a compression.txt column at a step (nearest row)."""
+        k = int(np.argmin(np.abs(self.curve["step"] - step)))
+        return self.curve[key][k]
+
+    def v_wall(self):
+        """Top-wall speed -dL_z/dt from the rows themselves (any squeeze)."""
+        return -np.gradient(self.curve["L_z"], self.curve["time"])
+
+    def tau(self):
+        """tau of an exp squeeze from L_z(t) (a straight line in log L_z)."""
+        t, L = self.curve["time"], self.curve["L_z"]
+        slope = np.polyfit(t, np.log(L), 1)[0]
+        return -1.0 / slope
+
+
+def nearest(values, targets):
+    """Index of the entry of values nearest to each target (unique, ordered)."""
+    values = np.asarray(values)
+    idx = [int(np.argmin(np.abs(values - t))) for t in targets]
+    return sorted(set(idx))
+
+
+def smooth_at(x, y, x0, half_width):
+    """Mean of y over |x - x0| <= half_width (nan if no point there)."""
+    sel = np.abs(np.asarray(x) - x0) <= half_width
+    return float(np.mean(np.asarray(y)[sel])) if sel.any() else float("nan")
+
+
+def pressure_table(run, r_agg, phi_str_points=(0.3, 0.45, 0.6, 0.8, 1.0, 1.2), params=None):
+    """Rows (phi_str, P_top, P_bottom, P_model, stage, ratio of the mean of
+    P_top and P_bottom to the model), measured P averaged over +-2% in phi_str."""
+    p = params or model.DEFAULT
+    s = run.curve["phi"] / p.phi_agg
+    rows = []
+    for s0 in phi_str_points:
+        if s0 > s.max() or s0 < s.min():
+            rows.append((s0, np.nan, np.nan, np.nan, 0, np.nan))
+            continue
+        pt = smooth_at(s, run.curve["P_top"], s0, 0.02 * s0)
+        pb = smooth_at(s, run.curve["P_bottom"], s0, 0.02 * s0)
+        P, stage = model.pressure(np.array([s0 * p.phi_agg]), r_agg, p)
+        rows.append((s0, pt, pb, float(P[0]), int(stage[0]), 0.5 * (pt + pb) / float(P[0])))
+    return rows
+
+
+def first_crossing(x, y, level):
+    """First x where y (in x order) reaches level, interpolated; nan if never."""
+    x, y = np.asarray(x), np.asarray(y)
+    above = np.nonzero(y >= level)[0]
+    if not len(above):
+        return float("nan")
+    k = above[0]
+    if k == 0:
+        return float(x[0])
+    return float(x[k - 1] + (level - y[k - 1]) * (x[k] - x[k - 1]) / (y[k] - y[k - 1]))
+
+
+def rotation_drop(phi_str, V_rot, window=0.05, start=0.3):
+    """phi_str where V_rot,RMS falls fastest: the most negative slope of
+    log V_rot against phi_str after a running mean over +-window, looked for
+    above phi_str = start (below it the pile is still settling in)."""
+    s, v = np.asarray(phi_str), np.asarray(V_rot)
+    ok = (v > 0) & np.isfinite(v)
+    s, lv = s[ok], np.log(v[ok])
+    grid = np.linspace(max(start, s.min() + window), s.max() - window, 400)
+    if len(grid) < 3 or grid[0] >= grid[-1]:
+        return float("nan")
+    smooth = np.array([lv[np.abs(s - g) <= window].mean() for g in grid])
+    slope = np.gradient(smooth, grid)
+    return float(grid[int(np.argmin(slope))])

@@ -1,0 +1,307 @@
+"""The paper's figure set (Arakawa, Furuichi & Nishiura, section 3) from a
+run directory of examples/pile-compression, each measured curve beside the
+model for that r_agg; and the summary table. python3 -m aggjkr pile-report.
+
+Everything is read and checked before the first figure is drawn, and the
+figures are written to a scratch folder that replaces OUTDIR only when all
+of them are done, so a bad input leaves no partial figure set.
+"""
+import os
+import shutil
+import tempfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import PatchCollection  # noqa: E402
+from matplotlib.patches import Circle  # noqa: E402
+
+from . import model  # noqa: E402
+from .pile import Run, nearest, pressure_table, first_crossing, read_snapshot, rotation_drop  # noqa: E402
+
+# phi of the paper's snapshot figures (Figs. 4, 5: initial, 0.160, 0.292,
+# 0.532) and of its phi_sect(z) figure (Fig. 6); phi_str of its delta_agg
+# CDF (Fig. 10)
+SNAPSHOT_PHI = (0.0, 0.160, 0.292, 0.532)
+SECTION_PHI = (0.160, 0.239, 0.357, 0.532)
+CDF_PHI_STR = (0.392, 0.478, 0.584)
+ANGLE_PHI_STR = (0.3, 0.45, 0.6, 0.9)
+
+FIGURES = ("pressure", "Z_str", "delta_agg", "delta_agg_cdf", "angles", "velocities", "Z",
+           "phi_sect", "cross_sections", "snapshots")
+
+
+def _save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def fig_pressure(run, r_agg, p, path):
+    c = run.curve
+    phi = c["phi"]
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    grid = np.linspace(p.phi_min * p.phi_agg * 1.001, max(0.9, phi.max()), 800)
+    s = grid / p.phi_agg
+    ax.plot(grid, model.P_S1(s, r_agg, p), "C0:", label="stage 1")
+    ax.plot(grid, model.P_S2(s, r_agg, p), "C2:", label="stage 2")
+    ax.plot(grid, model.P_S3(grid, r_agg, p), "C7:", label="stage 3")
+    P, _ = model.pressure(grid, r_agg, p)
+    ax.plot(grid, P, "k-", lw=1.4, label="semi-analytic model")
+    ax.plot(phi, c["P_top"], "C3.", ms=2, label=r"$P_{\rm top}$")
+    ax.plot(phi, c["P_bottom"], "C1.", ms=2, label=r"$P_{\rm bottom}$")
+    # P_dyn = 1/2 rho phi v_wall^2 with the speed the wall actually had:
+    # for an exp squeeze v_wall = L_z / tau and this falls as 1/phi
+    pdyn = model.P_dyn(phi, run.v_wall(), p)
+    ax.fill_between(phi, 1e-3, pdyn, color="0.85", label=r"$P_{\rm dyn}$ of this squeeze")
+    ax.set_yscale("log")
+    pos = np.concatenate([c["P_top"][c["P_top"] > 0], c["P_bottom"][c["P_bottom"] > 0]])
+    ax.set_ylim(max(0.3, pos.min() if len(pos) else 1.0) / 3, max(P[np.isfinite(P)].max(), pos.max() if len(pos) else 1) * 3)
+    ax.set_xlim(phi.min() * 0.95, phi.max() * 1.05)
+    ax.set_xlabel(r"filling factor $\phi$")
+    ax.set_ylabel("pressure (Pa)")
+    ax.legend(fontsize=7, loc="upper left")
+    ax.set_title(f"r_agg = {r_agg / p.r:.0f} r, tau = {run.tau():.3g} s")
+    _save(fig, path)
+
+
+def fig_Z_str(run, p, path):
+    s = run.curve["phi"] / p.phi_agg
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    ax.plot(s, run.curve["Z_str"], "C0.", ms=3, label="run")
+    g = np.linspace(s.min(), s.max(), 100)
+    ax.plot(g, model.Z_str(g, p), "k--", label=r"$(6/0.64)\,\phi_{\rm str}$")
+    ax.axhline(4, color="0.6", lw=0.8)
+    ax.set_xlabel(r"$\phi_{\rm str}$")
+    ax.set_ylabel(r"$\langle Z_{\rm str}\rangle$")
+    ax.legend(fontsize=8)
+    _save(fig, path)
+
+
+def fig_delta_agg(run, r_agg, p, path):
+    s = run.curve["phi"] / p.phi_agg
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    ax.plot(s, run.curve["delta_agg"] / p.r, "C0.", ms=3, label="run")
+    g = np.linspace(max(s.min(), 0.16), s.max(), 200)
+    ax.plot(g, model.delta_agg(g, r_agg, p) / p.r, "k--",
+            label=r"max$(1.5r, 0.5\cdot 2r_{\rm agg}[1-(\phi_{\rm str}/0.45)^{-1/3}])$")
+    ax.set_xlabel(r"$\phi_{\rm str}$")
+    ax.set_ylabel(r"$\langle\delta_{\rm agg}\rangle / r_\bullet$")
+    ax.legend(fontsize=7)
+    _save(fig, path)
+
+
+def _contacts_phi_str(run, p):
+    steps = [st for st, _ in run.contacts]
+    return steps, np.array([run.at_step(st, "phi") / p.phi_agg for st in steps])
+
+
+def fig_delta_cdf(run, p, path):
+    steps, s = _contacts_phi_str(run, p)
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    for k in nearest(s, CDF_PHI_STR + (s.max(),)):
+        d = np.sort(run.contacts[k][1]["delta_agg"]) / p.r
+        if len(d):
+            ax.step(d, np.arange(1, len(d) + 1) / len(d), where="post",
+                    label=rf"$\phi_{{\rm str}}$ = {s[k]:.3f} ({len(d)} contacts)")
+    ax.set_xlabel(r"$\delta_{\rm agg} / r_\bullet$")
+    ax.set_ylabel("cumulative fraction")
+    ax.legend(fontsize=7)
+    _save(fig, path)
+
+
+def fig_angles(run, p, path):
+    steps = [st for st, _ in run.angles]
+    s = np.array([run.at_step(st, "phi") / p.phi_agg for st in steps])
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.6))
+    for k in nearest(s, ANGLE_PHI_STR):
+        t = run.angles[k][1]
+        mid = 0.5 * (t["theta1"] + t["theta2"])
+        a1.plot(mid, t["fraction"], "o-", ms=3, label=rf"$\phi_{{\rm str}}$ = {s[k]:.2f}")
+    t = run.angles[0][1]
+    a1.plot(0.5 * (t["theta1"] + t["theta2"]), t["isotropic"], "k--",
+            label=r"isotropic, $\cos\theta_1-\cos\theta_2$")
+    a1.set_xlabel("angle of the contact to z (deg)")
+    a1.set_ylabel("fraction of aggregate contacts")
+    a1.legend(fontsize=7)
+    below = [float(np.sum(t["fraction"][t["theta2"] <= 60.0 + 1e-9])) for _, t in run.angles]
+    a2.plot(s, below, "C0.-", ms=4, label="run")
+    a2.axhline(0.5, color="k", ls="--", label="isotropic (50%)")
+    a2.set_xlabel(r"$\phi_{\rm str}$")
+    a2.set_ylabel(r"fraction of contacts within 60$^\circ$ of z")
+    a2.legend(fontsize=7)
+    _save(fig, path)
+
+
+def fig_velocities(run, p, path):
+    c = run.curve
+    s = c["phi"] / p.phi_agg
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    ax.plot(s, c["V_tra"], "C3.", ms=3, label=r"$V_{\rm tra,RMS}$")
+    ax.plot(s, c["V_rot"], "C0.", ms=3, label=r"$V_{\rm rot,RMS}$")
+    ax.plot(s, c["V_ch"], color="0.5", ls=":", label=r"$V_{\rm ch} = 2\pi r_{\rm agg}/\tau$")
+    ax.set_yscale("log")
+    ax.set_xlabel(r"$\phi_{\rm str}$")
+    ax.set_ylabel("velocity (m/s)")
+    ax.legend(fontsize=8)
+    _save(fig, path)
+
+
+def fig_Z(run, r_agg, p, path):
+    c = run.curve
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    ax.plot(c["phi"], c["Z"], "C0.", ms=3, label="run")
+    g = np.linspace(c["phi"].min(), c["phi"].max(), 200)
+    phi3 = model.phi3(r_agg, p)
+    ax.plot(g, model.Z_grain(g, r_agg, p), "k--",
+            label=rf"$20(\phi-\phi_3)$, $\phi_3$ = {phi3:.3f}")
+    ax.set_ylim(0, max(c["Z"].max(), 1) * 1.15)
+    ax.set_xlabel(r"$\phi$")
+    ax.set_ylabel(r"$\langle Z\rangle$")
+    ax.legend(fontsize=8)
+    _save(fig, path)
+
+
+def fig_phi_sect(run, path):
+    steps = [st for st, _ in run.section]
+    phis = np.array([run.at_step(st, "phi") for st in steps])
+    fig, ax = plt.subplots(figsize=(5, 3.8))
+    for k in nearest(phis, SECTION_PHI):
+        t = run.section[k][1]
+        Lz = run.at_step(steps[k], "L_z")
+        ax.plot(t["phi_sect"], t["z"] / Lz, lw=1, label=rf"$\phi$ = {phis[k]:.3f}")
+        ax.axvline(phis[k], color=ax.lines[-1].get_color(), ls=":", lw=0.8)
+    ax.set_xlabel(r"$\phi_{\rm sect}(z)$ (dotted: $\phi$)")
+    ax.set_ylabel(r"$z / L_z$")
+    ax.legend(fontsize=7)
+    _save(fig, path)
+
+
+def _snapshot_choice(run):
+    steps = list(run.snapshots)
+    phis = np.array([run.at_step(st, "phi") for st in steps])
+    return [(steps[k], phis[k]) for k in nearest(phis, SNAPSHOT_PHI)]
+
+
+def _colours(mol):
+    cmap = plt.get_cmap("tab20")
+    return cmap((mol.astype(int) * 7) % 20)
+
+
+def fig_cross_sections(run, p, path):
+    """Grains cut by the plane z = L_z/2 (the paper's Fig. 5): a circle of
+    radius sqrt(r^2 - dz^2) for each, coloured by aggregate."""
+    chosen = _snapshot_choice(run)
+    fig, axes = plt.subplots(1, len(chosen), figsize=(3.2 * len(chosen), 3.4))
+    for ax, (step, phi) in zip(np.atleast_1d(axes), chosen):
+        _, box, t = read_snapshot(run.snapshots[step])
+        zc = run.at_step(step, "L_z") / 2.0
+        dz = t["z"] - zc
+        cut = np.abs(dz) < t["radius"]
+        rad = np.sqrt(t["radius"][cut] ** 2 - dz[cut] ** 2)
+        lx, ly = box[0, 1] - box[0, 0], box[1, 1] - box[1, 0]
+        xs = (t["x"][cut] - box[0, 0]) % lx
+        ys = (t["y"][cut] - box[1, 0]) % ly
+        patches = [Circle((x / p.r, y / p.r), rr / p.r) for x, y, rr in zip(xs, ys, rad)]
+        ax.add_collection(PatchCollection(patches, facecolors=_colours(t["mol"][cut]),
+                                          edgecolors="none"))
+        ax.set_xlim(0, lx / p.r)
+        ax.set_ylim(0, ly / p.r)
+        ax.set_aspect("equal")
+        ax.set_title(rf"$\phi$ = {phi:.3f}", fontsize=9)
+        ax.set_xlabel(r"$x / r_\bullet$")
+    np.atleast_1d(axes)[0].set_ylabel(r"$y / r_\bullet$")
+    _save(fig, path)
+
+
+def fig_snapshots(run, p, path):
+    """3D views of the pile (the paper's Fig. 4), grains coloured by aggregate."""
+    chosen = _snapshot_choice(run)
+    fig = plt.figure(figsize=(3.4 * len(chosen), 4.2))
+    for n, (step, phi) in enumerate(chosen):
+        _, box, t = read_snapshot(run.snapshots[step])
+        ax = fig.add_subplot(1, len(chosen), n + 1, projection="3d")
+        lx, ly = box[0, 1] - box[0, 0], box[1, 1] - box[1, 0]
+        x = ((t["x"] - box[0, 0]) % lx) / p.r
+        y = ((t["y"] - box[1, 0]) % ly) / p.r
+        ax.scatter(x, y, t["z"] / p.r, s=0.6, c=_colours(t["mol"]), depthshade=False,
+                   linewidths=0)
+        top = run.at_step(step, "L_z") / p.r
+        ax.set_xlim(0, lx / p.r)
+        ax.set_ylim(0, ly / p.r)
+        ax.set_zlim(0, (box[2, 1] - box[2, 0]) / p.r)
+        ax.set_box_aspect((lx, ly, box[2, 1] - box[2, 0]))
+        ax.set_title(rf"$\phi$ = {phi:.3f}, $L_z$ = {top:.0f} r", fontsize=9)
+        ax.set_xticks([])
+        ax.set_yticks([])
+        ax.tick_params(labelsize=6)
+    _save(fig, path)
+
+
+def summary(run, r_agg, p):
+    """The numbers of the report as markdown lines."""
+    c = run.curve
+    s = c["phi"] / p.phi_agg
+    lines = [f"r_agg = {r_agg / p.r:.0f} r, tau = {run.tau():.4g} s (from L_z(t)), "
+             f"phi {c['phi'][0]:.4f} -> {c['phi'][-1]:.4f}, {int(c['step'][-1])} steps, "
+             f"t = {c['time'][-1]:.4g} s", "",
+             "| phi_str | P_top (Pa) | P_bottom (Pa) | model P (Pa) | stage | measured/model |",
+             "|---|---|---|---|---|---|"]
+    for s0, pt, pb, pm, st, ratio in pressure_table(run, r_agg, params=p):
+        if np.isnan(pt):
+            lines.append(f"| {s0:g} | not reached | | | | |")
+        else:
+            lines.append(f"| {s0:g} | {pt:.4g} | {pb:.4g} | {pm:.4g} | {st} | {ratio:.3g} |")
+    z4 = first_crossing(s, c["Z_str"], 4.0)
+    lines += ["", f"<Z_str> first reaches 4 at phi_str = {z4:.3f} "
+              f"(the paper's law (6/0.64) phi_str gives 0.427)",
+              f"V_rot,RMS falls fastest at phi_str = {rotation_drop(s, c['V_rot']):.3f} "
+              "(paper: 0.55 at 32 r, 0.48 at 64 r)"]
+    pdyn = model.P_dyn(c["phi"], run.v_wall(), p)
+    P = 0.5 * (c["P_top"] + c["P_bottom"])
+    over = (s >= 0.3) & (pdyn > 0.1 * P)
+    lines.append("P_dyn stays below 10% of the measured pressure above phi_str = 0.3"
+                 if not over.any() else
+                 f"P_dyn exceeds 10% of the measured pressure at {over.sum()} of "
+                 f"{(s >= 0.3).sum()} rows above phi_str = 0.3 (largest phi_str "
+                 f"{s[over].max():.3f})")
+    if run.totals is not None and len(run.totals["imbalance_before"]):
+        lines.append("load balance: max/mean grains per rank before re-partitioning "
+                     f"at most {np.max(run.totals['imbalance_before']):.3f}")
+    return lines
+
+
+def report(directory, r_agg_r, outdir, params=None):
+    """Write every figure and summary.md into outdir; return their paths."""
+    p = params or model.DEFAULT
+    r_agg = r_agg_r * p.r
+    run = Run(directory)
+    for st in run.snapshots.values():   # every snapshot read before drawing
+        read_snapshot(st)
+    parent = os.path.dirname(os.path.abspath(outdir)) or "."
+    os.makedirs(parent, exist_ok=True)
+    scratch = tempfile.mkdtemp(prefix=".pile-report-", dir=parent)
+    try:
+        f = lambda name: os.path.join(scratch, name + ".png")
+        fig_pressure(run, r_agg, p, f("pressure"))
+        fig_Z_str(run, p, f("Z_str"))
+        fig_delta_agg(run, r_agg, p, f("delta_agg"))
+        fig_delta_cdf(run, p, f("delta_agg_cdf"))
+        fig_angles(run, p, f("angles"))
+        fig_velocities(run, p, f("velocities"))
+        fig_Z(run, r_agg, p, f("Z"))
+        fig_phi_sect(run, f("phi_sect"))
+        fig_cross_sections(run, p, f("cross_sections"))
+        fig_snapshots(run, p, f("snapshots"))
+        with open(os.path.join(scratch, "summary.md"), "w") as fh:
+            fh.write("\n".join(summary(run, r_agg, p)) + "\n")
+        os.makedirs(outdir, exist_ok=True)
+        written = []
+        for name in sorted(os.listdir(scratch)):
+            shutil.move(os.path.join(scratch, name), os.path.join(outdir, name))
+            written.append(os.path.join(outdir, name))
+        return written
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
