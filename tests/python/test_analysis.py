@@ -276,3 +276,17 @@ def test_pile_panels(tmp_path):
                             model.delta_agg(s, 32 * r), np.full(30, 0.1), np.full(30, 0.12),
                             np.full(30, 0.1), r_agg=32 * r)
     assert os.path.getsize(out) > 10000
+
+
+def test_model_without_stage_crossing_follows_stage_1_to_phi_max():
+    """At 12 r the S1 and S2 curves do not cross (as at 16 r in the paper):
+    the combined curve is S1 up to phi_str = 0.64, S2 above, never the zero
+    that P_S2 is while <delta_agg> = delta_off."""
+    r_agg = 12 * model.DEFAULT.r
+    assert np.isnan(model.stage_boundaries(r_agg)[0])
+    s = np.array([0.3, 0.45, 0.6, 0.7, 1.0])
+    P, stage = model.pressure(s * model.DEFAULT.phi_agg, r_agg)
+    assert list(stage) == [1, 1, 1, 2, 2]
+    assert P[:3] == pytest.approx(model.P_S1(s[:3], r_agg))
+    assert P[3:] == pytest.approx(model.P_S2(s[3:], r_agg))
+    assert np.all(P > 0)

@@ -209,8 +209,13 @@ def pressure(phi, r_agg, params=None, **kw):
     s = phi / p.phi_agg
     s12, s23 = stage_boundaries(r_agg, p)
     P1, P2, P3 = P_S1(s, r_agg, p), P_S2(s, r_agg, p), P_S3(phi, r_agg, p)
-    if np.isnan(s12):      # small aggregates: no rearrangement stage before plasticity
-        stage = np.where(np.isfinite(P1) & (np.nan_to_num(P1) < np.nan_to_num(P2)), 1, 2)
+    if np.isnan(s12):
+        # small aggregates (16 r and below): S2 never catches up with S1
+        # before S1 diverges at phi_max, so by the same rule as above (S1
+        # until S2 reaches it) stage 1 lasts up to phi_max. (P_S2 is zero
+        # below the phi_str where <delta_agg> leaves delta_off, so taking
+        # the lower curve would give P = 0 there.)
+        stage = np.where(np.isfinite(P1), 1, 2)
     else:
         stage = np.where(s < s12, 1, 2)
     if np.isfinite(s23):

@@ -111,7 +111,13 @@ def read_dump(path):
         body = lines[k + 9:k + 9 + n]
         if len(body) != n:
             raise FormatError(f"{path}: step {step} has {len(body)} of {n} rows (truncated)")
-        a = np.array([[float(v) for v in l.split()] for l in body]).reshape(n, len(cols))
+        try:
+            parsed = [[float(v) for v in l.split()] for l in body]
+        except ValueError:
+            raise FormatError(f"{path}: step {step}: a row that is not numbers (truncated?)")
+        if any(len(r) != len(cols) for r in parsed):
+            raise FormatError(f"{path}: step {step}: a row without {len(cols)} values (truncated?)")
+        a = np.array(parsed).reshape(n, len(cols))
         out.append((step, box, {c: a[:, j] for j, c in enumerate(cols)}))
         k += 9 + n
     if not out:
@@ -193,26 +199,26 @@ def nearest(values, targets):
     return sorted(set(idx))
 
 
-def smooth_at(x, y, x0, half_width):
-    """Mean of y over |x - x0| <= half_width (nan if no point there)."""
-    sel = np.abs(np.asarray(x) - x0) <= half_width
-    return float(np.mean(np.asarray(y)[sel])) if sel.any() else float("nan")
-
-
 def pressure_table(run, r_agg, phi_str_points=(0.3, 0.45, 0.6, 0.8, 1.0, 1.2), params=None):
-    """Rows (phi_str, P_top, P_bottom, P_model, stage, ratio of the mean of
-    P_top and P_bottom to the model), measured P averaged over +-2% in phi_str."""
+    """Rows (phi_str, P_top, P_bottom, P_model, stage, ratio): means over the
+    rows within +-2% of each phi_str, the model evaluated at those same rows
+    (it is steep: near phi_str = 0.64 its value at the centre would differ
+    from its mean), ratio = mean of P_top and P_bottom over the model's."""
     p = params or model.DEFAULT
-    s = run.curve["phi"] / p.phi_agg
+    phi = run.curve["phi"]
+    s = phi / p.phi_agg
     rows = []
     for s0 in phi_str_points:
-        if s0 > s.max() or s0 < s.min():
+        sel = np.abs(s - s0) <= 0.02 * s0
+        if not sel.any():
             rows.append((s0, np.nan, np.nan, np.nan, 0, np.nan))
             continue
-        pt = smooth_at(s, run.curve["P_top"], s0, 0.02 * s0)
-        pb = smooth_at(s, run.curve["P_bottom"], s0, 0.02 * s0)
-        P, stage = model.pressure(np.array([s0 * p.phi_agg]), r_agg, p)
-        rows.append((s0, pt, pb, float(P[0]), int(stage[0]), 0.5 * (pt + pb) / float(P[0])))
+        pt = float(np.mean(run.curve["P_top"][sel]))
+        pb = float(np.mean(run.curve["P_bottom"][sel]))
+        P, stage = model.pressure(phi[sel], r_agg, p)
+        pm = float(np.mean(P))
+        stage0 = int(model.pressure(np.array([s0 * p.phi_agg]), r_agg, p)[1][0])
+        rows.append((s0, pt, pb, pm, stage0, 0.5 * (pt + pb) / pm if pm > 0 else np.nan))
     return rows
 
 

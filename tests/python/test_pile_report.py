@@ -1,0 +1,192 @@
+"""pile-report and its readers (aggjkr.pile) on run directories written in
+the deck's file formats from known curves, so that every number of the
+report has an independent expected value; and on broken directories."""
+import os
+
+import numpy as np
+import pytest
+
+from aggjkr import model, pile, pile_report
+from aggjkr.__main__ import main
+from aggjkr.readers import FormatError
+
+P = model.DEFAULT
+R_AGG_R = 12
+R_AGG = R_AGG_R * P.r
+TAU = 2.5e-5
+L0, PHI0 = 1.9e-5, 0.0735
+H = L0 * PHI0           # L_z phi, constant in a squeeze
+BOX = 6 * R_AGG
+
+
+def curve_rows(n=400, phi_end=0.66):
+    """Rows as an exp squeeze writes them, with P = the model's P(phi),
+    <Z_str> = (6/0.64) phi_str, <Z> = 20 (phi - phi3) and a V_rot,RMS that
+    drops by 100x around phi_str = 0.5 (steepest in log V there)."""
+    t = np.linspace(0, TAU * np.log(phi_end / PHI0), n)
+    Lz = L0 * np.exp(-t / TAU)
+    phi = H / Lz
+    s = phi / P.phi_agg
+    Pm, _ = model.pressure(phi, R_AGG)
+    Pm = np.nan_to_num(Pm, nan=0.0)
+    V_ch = 2 * np.pi * R_AGG / TAU
+    V_rot = V_ch * 10.0 ** (-np.tanh((s - 0.5) / 0.03))  # log V falls fastest at 0.5
+    Z = np.maximum(model.Z_grain(phi, R_AGG), 0)
+    cols = [np.arange(n) * 1000, t, Lz, phi, Pm, Pm, model.Z_str(s), model.delta_agg(s, R_AGG),
+            V_rot, V_rot, np.full(n, V_ch), Z, Z]
+    return np.array(cols).T
+
+
+def write_ave_time(path, names, rows, fix="curve"):
+    with open(path, "w") as f:
+        f.write(f"# Time-averaged data for fix {fix}\n# TimeStep {' '.join(names)}\n")
+        for r in rows:
+            f.write(" ".join(f"{int(r[0])}" if k == 0 else f"{v:.10g}" for k, v in enumerate(r))
+                    + "\n")
+
+
+def write_vector(path, names, blocks):
+    with open(path, "w") as f:
+        f.write("# Time-averaged data for fix v\n# TimeStep Number-of-rows\n"
+                f"# Row {' '.join(names)}\n")
+        for step, a in blocks:
+            f.write(f"{step} {len(a)}\n")
+            for k, r in enumerate(a):
+                f.write(f"{k + 1} " + " ".join(f"{v:.10g}" for v in r) + "\n")
+
+
+def write_dump(path, blocks, cols, box):
+    with open(path, "w") as f:
+        for step, a in blocks:
+            f.write(f"ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ENTRIES\n{len(a)}\n"
+                    "ITEM: BOX BOUNDS pp pp ff\n")
+            for lo, hi in box:
+                f.write(f"{lo} {hi}\n")
+            f.write(f"ITEM: ENTRIES {' '.join(cols)}\n")
+            for r in a:
+                f.write(" ".join(f"{v:.10g}" for v in r) + "\n")
+
+
+def make_run(d, rows=None):
+    rows = curve_rows() if rows is None else rows
+    names = [f"c{k}" for k in range(12)]
+    write_ave_time(d / "compression.txt", names, rows)
+    write_ave_time(d / "totals.txt", [f"t{k}" for k in range(9)],
+                   [[r[0], 1, 0, 0, 0, 0, 0, 0, 1.0, 1.1] for r in rows], fix="totals")
+    snaps = rows[::50]
+    theta = np.arange(0, 90, 10.0)
+    iso = np.cos(np.radians(theta)) - np.cos(np.radians(theta + 10))
+    write_vector(d / "angles.txt", ["c1", "c2", "c3", "c4", "c5", "c6"],
+                 [(int(r[0]), np.c_[theta, theta + 10, iso, iso, theta, theta]) for r in snaps])
+    z = np.linspace(0, 1, 20)
+    write_vector(d / "section.txt", ["s1", "s2"],
+                 [(int(r[0]), np.c_[z * r[2], np.full(20, r[3])]) for r in snaps])
+    box = [(0, BOX), (0, BOX), (0, L0)]
+    # contacts with delta_agg uniform in [0, 4 r]: the CDF at 2 r is 0.5
+    cont = np.c_[np.ones(41), np.full(41, 2), np.zeros(41), np.linspace(0, 4 * P.r, 41),
+                 np.linspace(0, 90, 41)]
+    write_dump(d / "contacts.dump", [(int(r[0]), cont) for r in snaps],
+               ["c_cont[1]", "c_cont[2]", "c_cont[3]", "c_cont[4]", "c_cont[5]"], box)
+    for r in snaps:
+        g = np.c_[np.arange(1, 4), [1, 1, 2], [1e-6, 2e-6, 3e-6], [1e-6, 1e-6, 1e-6],
+                  np.full(3, r[2] / 2), np.full(3, P.r)]
+        write_dump(d / f"snapshot.{int(r[0])}.dump", [(int(r[0]), g)],
+                   ["id", "mol", "x", "y", "z", "radius"], box)
+    return rows
+
+
+def test_summary_numbers_against_their_definitions(tmp_path):
+    make_run(tmp_path)
+    run = pile.Run(str(tmp_path))
+    # tau recovered from L_z(t)
+    assert run.tau() == pytest.approx(TAU, rel=1e-9)
+    # the wall speed from the rows is L_z / tau, so P_dyn falls as 1/phi
+    v = run.v_wall()
+    assert v[1:-1] == pytest.approx(run.curve["L_z"][1:-1] / TAU, rel=2e-4)
+    pd = model.P_dyn(run.curve["phi"], v)
+    assert pd[-2] / pd[1] == pytest.approx(run.curve["phi"][1] / run.curve["phi"][-2], rel=1e-3)
+    # measured = model by construction: every reached ratio is 1
+    for s0, pt, pb, pm, stage, ratio in pile.pressure_table(run, R_AGG):
+        if s0 <= 1.3:
+            assert ratio == pytest.approx(1.0, rel=0.02), s0
+    # (6/0.64) phi_str reaches 4 at phi_str = 4 * 0.64 / 6
+    s = run.curve["phi"] / P.phi_agg
+    assert pile.first_crossing(s, run.curve["Z_str"], 4.0) == pytest.approx(0.64 * 4 / 6, abs=2e-3)
+    assert pile.rotation_drop(s, run.curve["V_rot"]) == pytest.approx(0.5, abs=0.01)
+
+
+def test_exp_squeeze_dynamic_pressure_falls_with_phi():
+    phi = np.array([0.1, 0.2, 0.4])
+    pe = model.P_dyn_exp(phi, TAU, H)
+    assert pe == pytest.approx(P.rho * H ** 2 / (2 * phi * TAU ** 2))
+    assert pe[0] / pe[2] == pytest.approx(4.0)
+    # the paper's estimate: 200 aggregates of 32 r, box 12 r_agg, tau = 2e-4 s
+    r32 = 32 * P.r
+    h = model.solid_height(200, r32, 12 * r32)
+    assert model.P_dyn_exp(0.15, 2e-4, h) == pytest.approx(7.2, rel=0.01)
+    # constant speed: rises with phi
+    pv = model.P_dyn(phi, 0.31)
+    assert pv[2] / pv[0] == pytest.approx(4.0)
+
+
+def test_report_writes_every_figure_and_table(tmp_path):
+    run_dir, out = tmp_path / "run", tmp_path / "out"
+    run_dir.mkdir()
+    make_run(run_dir)
+    assert main(["pile-report", str(run_dir), "--r-agg", str(R_AGG_R), "--out", str(out)]) == 0
+    names = sorted(os.listdir(out))
+    assert names == sorted([f + ".png" for f in pile_report.FIGURES] + ["summary.md"])
+    text = (out / "summary.md").read_text()
+    assert "tau = 2.5e-05 s" in text
+    assert "| 0.6 |" in text and "not reached" not in text.split("| 1.2 |")[0]
+    # the snapshots chosen are those nearest the paper's phi values
+    chosen = [phi for _, phi in pile_report._snapshot_choice(pile.Run(str(run_dir)))]
+    assert chosen[0] == pytest.approx(PHI0, rel=1e-6)
+    assert min(abs(np.array(chosen) - 0.292)) < 0.02
+
+
+def test_repeated_rows_kept_once(tmp_path):
+    rows = curve_rows(n=50)
+    make_run(tmp_path, rows)
+    # a killed job resumed from its last restart: rows 30..39 twice
+    with open(tmp_path / "compression.txt", "a") as f:
+        f.write("# Time-averaged data for fix curve\n# TimeStep " +
+                " ".join(f"c{k}" for k in range(12)) + "\n")
+        for r in rows[30:40]:
+            f.write(" ".join(f"{int(r[0])}" if k == 0 else f"{v:.10g}" for k, v in enumerate(r))
+                    + "\n")
+    with pytest.warns(UserWarning, match="10 repeated step"):
+        c = pile.read_curve(str(tmp_path / "compression.txt"))
+    assert list(c["step"]) == list(rows[:, 0])
+
+
+@pytest.mark.parametrize("damage", ["missing", "empty", "truncated", "truncated_dump",
+                                    "too_few_columns"])
+def test_bad_run_directory_writes_nothing(tmp_path, damage, capsys):
+    run_dir, out = tmp_path / "run", tmp_path / "out"
+    run_dir.mkdir()
+    make_run(run_dir)
+    target = run_dir / ("contacts.dump" if damage == "truncated_dump" else "compression.txt")
+    text = target.read_text()
+    if damage == "missing":
+        target.unlink()
+    elif damage == "empty":
+        target.write_text("")
+    elif damage in ("truncated", "truncated_dump"):
+        target.write_text(text[:len(text) // 2 - 7])
+    else:
+        write_ave_time(target, ["a", "b"], [[0, 1, 2], [1000, 1, 2], [2000, 1, 2]])
+    assert main(["pile-report", str(run_dir), "--r-agg", "12", "--out", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert target.name in err
+    assert not out.exists()
+    assert not [p for p in os.listdir(tmp_path) if p.startswith(".pile-report")]
+
+
+def test_read_dump_refuses_truncated_block(tmp_path):
+    box = [(0, 1), (0, 1), (0, 1)]
+    write_dump(tmp_path / "d.dump", [(0, np.ones((4, 2)))], ["a", "b"], box)
+    lines = (tmp_path / "d.dump").read_text().splitlines()
+    (tmp_path / "d.dump").write_text("\n".join(lines[:-1]) + "\n")
+    with pytest.raises(FormatError, match="3 of 4 rows"):
+        pile.read_dump(str(tmp_path / "d.dump"))
