@@ -71,26 +71,24 @@ void ComputeAggContact::init()
   centres->init();
 }
 
-/* pairs of aggregates whose centres lie within 2 r_agg (minimum image in
-   the periodic dimensions); every rank finds the same list. Found afresh
+/* pairs of aggregates whose centres lie within 2 r_agg (the domain's
+   minimum image: periodic dimensions, tilted boxes); every rank finds the
+   same list. Found afresh
    at every call: a second 'run 0' at the same step may see moved atoms. */
 
 void ComputeAggContact::find_contacts()
 {
   const int n = centres->compute(groupbit);
   const double *c = centres->com.data();
-  const double L[3] = {domain->xprd, domain->yprd, domain->zprd};
-  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
   pairs.clear();
   for (int i = 0; i < n; i++) {
     if (centres->mass[i] <= 0.0) continue;
     for (int j = i + 1; j < n; j++) {
       if (centres->mass[j] <= 0.0) continue;
       double d3[3];
-      for (int k = 0; k < 3; k++) {
-        d3[k] = c[3 * j + k] - c[3 * i + k];
-        if (periodic[k]) d3[k] -= L[k] * std::round(d3[k] / L[k]);
-      }
+      for (int k = 0; k < 3; k++) d3[k] = c[3 * j + k] - c[3 * i + k];
+      // centres lie in the box, so one image shift suffices (triclinic too)
+      domain->minimum_image(d3[0], d3[1], d3[2]);
       const double d = std::sqrt(d3[0] * d3[0] + d3[1] * d3[1] + d3[2] * d3[2]);
       if (d > 2.0 * r_agg) continue;
       // angle of the contact direction to the z axis, folded into [0, 90] deg

@@ -12,8 +12,10 @@
 #include "force.h"
 #include "memory.h"
 #include "neigh_list.h"
+#include "modify.h"
 #include "pair_aggjkr.h"
 #include "update.h"
+#include "utils.h"
 
 using namespace LAMMPS_NS;
 
@@ -24,8 +26,8 @@ ComputeAggCoordination::ComputeAggCoordination(LAMMPS *lmp, int narg, char **arg
   if (!atom->molecule_flag)
     error->all(FLERR,
                "Compute agg/coordination needs molecule IDs (aggregate membership) for <Z_agg>: "
-               "read the data file with 'fix ID all property/atom mol' and 'read_data ... fix ID "
-               "NULL Molecules', or use a molecular atom style");
+               "read the data file with 'fix ID all property/atom mol ghost yes' and 'read_data ... "
+               "fix ID NULL Molecules', or use a molecular atom style");
   vector_flag = 1;
   size_vector = 3;
   extvector = 0;
@@ -44,6 +46,20 @@ ComputeAggCoordination::~ComputeAggCoordination()
 
 void ComputeAggCoordination::init()
 {
+  // <Z_agg> compares the molecule IDs of contacts whose partner is a ghost:
+  // they must be communicated (molecular atom styles do; fix property/atom
+  // only with 'ghost yes', which registers it for border communication)
+  if (atom->molecular == 0) {
+    bool ghosts = false;
+    for (int k = 0; k < atom->nextra_border; k++)
+      if (utils::strmatch(modify->fix[atom->extra_border[k]]->style, "^property/atom"))
+        ghosts = true;
+    if (!ghosts)
+      error->all(FLERR,
+                 "Compute agg/coordination needs the molecule IDs of ghost atoms: define the "
+                 "fix property/atom that holds them with 'ghost yes', e.g. 'fix mol all "
+                 "property/atom mol ghost yes'");
+  }
   pair = dynamic_cast<PairAggJKR *>(force->pair_match("aggjkr", 1));
   if (!pair)
     error->all(FLERR,

@@ -4,9 +4,8 @@
 
 #include "fix_aggjkr_stats.h"
 
+#include "aggjkr_step.h"
 #include "comm.h"
-
-#include <cstring>
 
 using namespace LAMMPS_NS;
 
@@ -21,24 +20,12 @@ int FixAggJKRStats::setmask()
   return 0;
 }
 
-/* all ranks call this: sum the per-rank shares, rank 0 writes them */
-
 void FixAggJKRStats::write_restart(FILE *fp)
 {
-  double global[NTOTALS];
-  MPI_Allreduce(totals, global, NTOTALS, MPI_DOUBLE, MPI_SUM, world);
-  if (comm->me == 0) {
-    int size = NTOTALS * sizeof(double);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(global, sizeof(double), NTOTALS, fp);
-  }
+  AggJKR::write_summed(fp, world, comm->me, nullptr, 0, totals, NTOTALS);
 }
-
-/* the whole total goes to rank 0 so the sum over ranks is unchanged */
 
 void FixAggJKRStats::restart(char *buf)
 {
-  double global[NTOTALS];
-  memcpy(global, buf, sizeof(global));
-  for (int k = 0; k < NTOTALS; k++) totals[k] = (comm->me == 0) ? global[k] : 0.0;
+  AggJKR::read_summed(buf, comm->me, nullptr, 0, totals, NTOTALS);
 }

@@ -20,6 +20,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -91,9 +92,10 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
       mat_nu = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
       mat_gamma = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
       mat_damping = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
-      if (mat_E <= 0.0 || mat_nu <= -1.0 || mat_nu >= 0.5 || mat_gamma < 0.0 || mat_damping < 0.0)
+      if (mat_E <= 0.0 || mat_nu <= -1.0 || mat_nu >= 0.5 || mat_gamma <= 0.0 || mat_damping < 0.0)
         error->all(FLERR,
-                   "fix wall/aggjkr material needs E > 0, -1 < nu < 0.5, gamma >= 0, C_D >= 0");
+                   "fix wall/aggjkr material needs E > 0, -1 < nu < 0.5, gamma > 0 (the JKR "
+                   "law is scaled by the adhesion: gamma = 0 has no pull-off force), C_D >= 0");
       own_material = true;
       iarg += 5;
     } else if (key == "resume") {
@@ -133,13 +135,9 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
   restart_peratom = 1;
   create_attribute = 1;
 
-  t_ref = 0.0;
-  step_ref = update->ntimestep;
-  last_dt = update->dt;
+  t_origin = simulation_time();
   for (double &s : step_sum) s = 0.0;
   for (double &t : totals) t = 0.0;
-  have_prev = false;
-  last_dissipation_step = -1;
   reduced = false;
   checked_start = false;
 
@@ -170,6 +168,8 @@ int FixWallAggJKR::setmask()
 
 void FixWallAggJKR::init()
 {
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix wall/aggjkr does not support run_style respa: use run_style verlet");
   if (resume && !restored)
     error->all(FLERR,
                "Fix wall/aggjkr {}: 'resume yes', but no state of a fix wall/aggjkr with ID {} was "
@@ -183,14 +183,20 @@ void FixWallAggJKR::init()
       error->all(FLERR,
                  "Fix wall/aggjkr takes the grain material from pair_style aggjkr; define that "
                  "pair style or give the fix 'material E nu gamma C_D'");
+    // only the types of the fix group's grains need one (pair_style hybrid
+    // may give other types to other styles)
+    std::vector<int> local(atom->ntypes + 1, 0), used(atom->ntypes + 1, 0);
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->mask[i] & groupbit) local[atom->type[i]] = 1;
+    MPI_Allreduce(local.data(), used.data(), atom->ntypes + 1, MPI_INT, MPI_MAX, world);
     for (int t = 1; t <= atom->ntypes; t++)
-      if (!pair->type_material(t))
+      if (used[t] && !pair->type_material(t))
         error->all(FLERR,
-                   "Fix wall/aggjkr needs the material of atom type {}: set pair_coeff {} {} "
-                   "or give the fix 'material E nu gamma C_D'",
+                   "Fix wall/aggjkr needs the material of atom type {} (grains of the fix "
+                   "group have it): set pair_coeff {} {} of pair aggjkr or give the fix "
+                   "'material E nu gamma C_D'",
                    t, t, t);
   }
-  if (update->dt != last_dt) reset_dt();
 
   // a constant-speed top wall must not pass the bottom one during this run
   if (squeeze == VELOCITY && speed > 0.0 && update->endstep > update->ntimestep) {
@@ -266,17 +272,16 @@ FixWallAggJKR *FixWallAggJKR::find(LAMMPS *lmp, const std::string &id, const std
 
 /* ---------------------------------------------------------------------- */
 
-double FixWallAggJKR::elapsed() const
+double FixWallAggJKR::simulation_time() const
 {
-  return t_ref + (update->ntimestep - step_ref) * update->dt;
+  // LAMMPS's own clock (thermo keyword 'time'): it carries on across
+  // timestep changes, reset_timestep and restart files
+  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
 }
 
-void FixWallAggJKR::reset_dt()
+double FixWallAggJKR::elapsed() const
 {
-  // fold the time run with the previous timestep into the reference
-  t_ref += (update->ntimestep - step_ref) * last_dt;
-  step_ref = update->ntimestep;
-  last_dt = update->dt;
+  return simulation_time() - t_origin;
 }
 
 double FixWallAggJKR::top_position(double t) const
@@ -377,9 +382,9 @@ void FixWallAggJKR::post_force(int /*vflag*/)
 
   // running totals, once per step: work by the walls (trapezoid in the
   // force over each wall displacement) and damping losses
-  if (update->ntimestep > last_dissipation_step) {
+  if (step_once.advance(update->ntimestep)) {
     const double pos[2] = {zlo, ztop};
-    if (have_prev) {
+    if (step_once.has_previous()) {
       // a wall moving by dz does work F_wall_on_grains . dz on the grains:
       // +F at the bottom (force up, dz up), -F at the top
       totals[0] += 0.5 * (prev_force[0] + step_sum[0]) * (pos[0] - prev_position[0]);
@@ -390,8 +395,6 @@ void FixWallAggJKR::post_force(int /*vflag*/)
       prev_force[w] = step_sum[w];
       prev_position[w] = pos[w];
     }
-    have_prev = true;
-    last_dissipation_step = update->ntimestep;
   }
   reduced = false;
 }
@@ -449,26 +452,17 @@ double FixWallAggJKR::compute_vector(int n)
 
 void FixWallAggJKR::write_restart(FILE *fp)
 {
-  double sums[4];
-  MPI_Allreduce(totals, sums, 4, MPI_DOUBLE, MPI_SUM, world);
-  if (comm->me == 0) {
-    double list[5] = {elapsed(), sums[0], sums[1], sums[2], sums[3]};
-    int size = sizeof(list);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 5, fp);
-  }
+  const double t = elapsed();
+  AggJKR::write_summed(fp, world, comm->me, &t, 1, totals, 4);
 }
 
 void FixWallAggJKR::restart(char *buf)
 {
-  double list[5];
-  memcpy(list, buf, sizeof(list));
-  t_ref = list[0];
-  step_ref = update->ntimestep;
-  last_dt = update->dt;
-  for (int k = 0; k < 4; k++) totals[k] = comm->me == 0 ? list[1 + k] : 0.0;
+  double t;
+  AggJKR::read_summed(buf, comm->me, &t, 1, totals, 4);
+  t_origin = simulation_time() - t;
   checked_start = true;    // a continued run, not a start
-  have_prev = false;
+  step_once.restart();
   restored = true;
 }
 

@@ -19,6 +19,7 @@ FixStyle(wall/aggjkr,FixWallAggJKR);
 #include "fix.h"
 
 #include "aggjkr_jkr_law.h"
+#include "aggjkr_step.h"
 
 #include <string>
 
@@ -40,7 +41,6 @@ class FixWallAggJKR : public Fix {
   void init() override;
   void setup(int) override;
   void post_force(int) override;
-  void reset_dt() override;
   double compute_scalar() override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
@@ -78,9 +78,9 @@ class FixWallAggJKR : public Fix {
   double mat_E, mat_nu, mat_gamma, mat_damping;
   class PairAggJKR *pair;
 
-  // elapsed time since creation: t_ref at step_ref, then dt per step
-  double t_ref, last_dt;
-  bigint step_ref;
+  // time since the fix was created (restart files keep it)
+  double t_origin;    // simulation time at creation
+  double simulation_time() const;
   double elapsed() const;
 
   double **state;    // per grain: in contact with bottom [0] / top [1] wall
@@ -89,8 +89,7 @@ class FixWallAggJKR : public Fix {
   double step_sum[5];    // F_bottom, F_top, wall energy, contacts bottom, contacts top
   double totals[4];      // work bottom, work top, damping energy, break energy
   double prev_force[2], prev_position[2];
-  bool have_prev;
-  bigint last_dissipation_step;
+  AggJKR::StepOnce step_once;
   bool reduced;
   double global[NVECTOR];
   bool checked_start;

@@ -61,12 +61,14 @@ static void contact_forces(int n, const double *__restrict rsq, const double *__
 }
 
 static const char HISTORY_ID[] = "NEIGH_HISTORY_AGGJKR";
-static const char HISTORY_DUMMY_ID[] = "NEIGH_HISTORY_AGGJKR_DUMMY";
+static const char DUMMY_SUFFIX[] = "_DUMMY";
 static const char STATS_ID[] = "AGGJKR_STATS";
 // values per pair in fix NEIGH_HISTORY besides its contact flag: none is
 // needed, but 29Sep2021 fails with zero ("Neighbor history overflow")
 static constexpr int HISTORY_VALUES = 1;
 static constexpr double BIG = 1.0e300;
+// the timestep warning: fewer steps than this per equilibrium contact period
+static constexpr double STEPS_PER_PERIOD = 50.0;
 
 /* ---------------------------------------------------------------------- */
 
@@ -91,13 +93,24 @@ PairAggJKR::PairAggJKR(LAMMPS *lmp) : Pair(lmp)
   explicit_coeff = fixed_flag = nullptr;
   fixed_contact = nullptr;
   type_rmin = type_rmax = type_mmin = nullptr;
-  last_dissipation_step = -1;
+  adapting = false;
   batch = new ContactBatch;
+
+  // the IDs of the internal fixes: a second aggjkr sub-style of pair_style
+  // hybrid gets its own (suffix _2, _3, ...); a single instance keeps the
+  // plain IDs, so restart files map back onto them
+  std::string suffix;
+  for (int n = 2; modify->find_fix(HISTORY_ID + suffix) >= 0 ||
+       modify->find_fix(HISTORY_ID + suffix + DUMMY_SUFFIX) >= 0;
+       n++)
+    suffix = "_" + std::to_string(n);
+  id_history = HISTORY_ID + suffix;
+  id_stats = STATS_ID + suffix;
 
   // placeholders keep the fix order of the input script (as pair granular)
   fix_history = nullptr;
   fix_dummy = dynamic_cast<FixDummy *>(
-      modify->add_fix(std::string(HISTORY_DUMMY_ID) + " all DUMMY"));
+      modify->add_fix(id_history + DUMMY_SUFFIX + " all DUMMY"));
   fix_stats = nullptr;
 }
 
@@ -108,9 +121,8 @@ PairAggJKR::~PairAggJKR()
   delete[] pvector;
   delete[] svector;
   delete batch;
-  if (modify->find_fix(HISTORY_ID) >= 0) modify->delete_fix(HISTORY_ID);
-  if (modify->find_fix(HISTORY_DUMMY_ID) >= 0) modify->delete_fix(HISTORY_DUMMY_ID);
-  if (modify->find_fix(STATS_ID) >= 0) modify->delete_fix(STATS_ID);
+  for (const std::string &id : {id_history, id_history + DUMMY_SUFFIX, id_stats})
+    if (modify->find_fix(id) >= 0) modify->delete_fix(id);
 
   if (allocated) {
     memory->destroy(setflag);
@@ -212,15 +224,20 @@ void PairAggJKR::coeff(int narg, char **arg)
     Material *mat = new Material[ntypes + 1];
     int *found = new int[ntypes + 1];
     read_material_file(arg[2], narg - 3, &arg[3], mat, found);
+    // NULL: a type of another pair_style hybrid sub-style
+    std::vector<bool> mapped(ntypes + 1, true);
+    for (int i = 1; i <= ntypes; i++) mapped[i] = strcmp(arg[2 + i], "NULL") != 0;
     for (int i = 1; i <= ntypes; i++) {
-      if (!found[i])
+      if (mapped[i] && !found[i])
         error->all(FLERR, "Material '{}' for atom type {} not found in file {}; check the name "
                    "or add a line 'name E nu gamma C_D' to the file", arg[2 + i], i, arg[2]);
     }
-    for (int i = 1; i <= ntypes; i++) set_pair(i, i, mat[i]);
+    for (int i = 1; i <= ntypes; i++)
+      if (mapped[i]) set_pair(i, i, mat[i]);
     // unlike types mix from their materials unless set explicitly later
     for (int i = 1; i <= ntypes; i++)
       for (int j = i + 1; j <= ntypes; j++) {
+        if (!mapped[i] || !mapped[j]) continue;
         explicit_coeff[i][j] = 0;
         setflag[i][j] = 1;
       }
@@ -243,9 +260,12 @@ void PairAggJKR::set_pair(int i, int j, const Material &m)
   if (m.nu <= -1.0 || m.nu >= 0.5)
     error->all(FLERR, "pair aggjkr: Poisson ratio nu = {} must lie in (-1, 0.5) (types {} {})",
                m.nu, i, j);
-  if (m.gamma < 0.0)
-    error->all(FLERR, "pair aggjkr: surface energy gamma = {} must be >= 0 (types {} {})", m.gamma,
-               i, j);
+  if (m.gamma <= 0.0)
+    error->all(FLERR,
+               "pair aggjkr: surface energy gamma = {} must be > 0 (types {} {}): the JKR law "
+               "is scaled by the adhesion, and gamma = 0 has no pull-off force or equilibrium "
+               "contact; for contacts without adhesion use pair_style granular with hertz",
+               m.gamma, i, j);
   if (m.damping < 0.0)
     error->all(FLERR, "pair aggjkr: damping coefficient C_D = {} must be >= 0 (types {} {})",
                m.damping, i, j);
@@ -294,24 +314,40 @@ void PairAggJKR::read_material_file(const std::string &file, int nnames, char **
     mat[i] = Material{0.0, 0.0, 0.0, 0.0};
   }
 
-  // rank 0 reads the file (units checked against its UNITS: tag)
+  // rank 0 reads the file (units checked against its UNITS: tag); a
+  // malformed line must stop every rank with the same message
+  std::string failure;
   if (comm->me == 0) {
-    PotentialFileReader reader(lmp, file, "aggjkr material");
-    char *line;
-    while ((line = reader.next_line(5))) {
-      ValueTokenizer values(line);
-      const std::string name = values.next_string();
-      Material m;
-      m.E = values.next_double();
-      m.nu = values.next_double();
-      m.gamma = values.next_double();
-      m.damping = values.next_double();
-      for (int k = 0; k < nnames; k++)
-        if (name == names[k]) {
-          mat[k + 1] = m;
-          found[k + 1] = 1;
-        }
+    try {
+      PotentialFileReader reader(lmp, file, "aggjkr material");
+      char *line;
+      while ((line = reader.next_line(5))) {
+        ValueTokenizer values(line);
+        const std::string name = values.next_string();
+        Material m;
+        m.E = values.next_double();
+        m.nu = values.next_double();
+        m.gamma = values.next_double();
+        m.damping = values.next_double();
+        for (int k = 0; k < nnames; k++)
+          if (name == names[k]) {
+            mat[k + 1] = m;
+            found[k + 1] = 1;
+          }
+      }
+    } catch (std::exception &e) {
+      failure = e.what();
     }
+  }
+  int nfail = failure.size();
+  MPI_Bcast(&nfail, 1, MPI_INT, 0, world);
+  if (nfail) {
+    failure.resize(nfail);
+    MPI_Bcast(&failure[0], nfail, MPI_CHAR, 0, world);
+    error->all(FLERR,
+               "pair aggjkr: cannot read material file {}: {}. Each line must be 'name E nu "
+               "gamma C_D' with numbers in the file's units",
+               file, failure);
   }
   MPI_Bcast(found, ntypes + 1, MPI_INT, 0, world);
   MPI_Bcast(mat, 4 * (ntypes + 1), MPI_DOUBLE, 0, world);
@@ -333,21 +369,20 @@ void PairAggJKR::init_style()
   // the contact-state fix replaces its placeholder so fix order stays put
   if (fix_history == nullptr) {
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
-        HISTORY_DUMMY_ID, std::string(HISTORY_ID) + " all NEIGH_HISTORY " +
+        id_history + DUMMY_SUFFIX, id_history + " all NEIGH_HISTORY " +
         std::to_string(HISTORY_VALUES), 1));
     fix_history->pair = this;
     fix_dummy = nullptr;
   } else {
-    int ifix = modify->find_fix(HISTORY_ID);
-    if (ifix < 0) error->all(FLERR, "Pair aggjkr lost its fix {}", HISTORY_ID);
+    int ifix = modify->find_fix(id_history);
+    if (ifix < 0) error->all(FLERR, "Pair aggjkr lost its fix {}", id_history);
     fix_history = dynamic_cast<FixNeighHistory *>(modify->fix[ifix]);
   }
   // created here, not in the constructor: read_restart makes the pair before
   // it reads the fixes' global state, which add_fix() hands to the new fix
-  int ifix = modify->find_fix(STATS_ID);
+  int ifix = modify->find_fix(id_stats);
   if (ifix < 0)
-    fix_stats = static_cast<FixAggJKRStats *>(
-        modify->add_fix(std::string(STATS_ID) + " all AGGJKR_STATS"));
+    fix_stats = static_cast<FixAggJKRStats *>(modify->add_fix(id_stats + " all AGGJKR_STATS"));
   else
     fix_stats = static_cast<FixAggJKRStats *>(modify->fix[ifix]);
 
@@ -360,18 +395,49 @@ void PairAggJKR::init_style()
     rmin[i] = mmin[i] = BIG;
     rmax[i] = 0.0;
   }
+  tagint bad = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = atom->type[i];
+    if (atom->radius[i] <= 0.0) bad = MAX(bad, atom->tag[i]);
     rmin[t] = MIN(rmin[t], atom->radius[i]);
     rmax[t] = MAX(rmax[t], atom->radius[i]);
     mmin[t] = MIN(mmin[t], atom->rmass[i]);
   }
+  tagint bad_all;
+  MPI_Allreduce(&bad, &bad_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (bad_all)
+    error->all(FLERR,
+               "Pair aggjkr: atom {} has radius 0 (a point particle); JKR grains need a "
+               "diameter > 0: set it in the data file or with 'set ... diameter'",
+               bad_all);
   MPI_Allreduce(rmin, type_rmin, ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
   MPI_Allreduce(rmax, type_rmax, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(mmin, type_mmin, ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
   delete[] rmin;
   delete[] rmax;
   delete[] mmin;
+
+  // Grains that fix pour or fix deposit insert during a run must be covered
+  // by the cutoff (their largest radius, as pair granular takes it), and
+  // grains that fix adapt resizes make constants cached per type stale:
+  // such types get per-contact constants.
+  radius_varies.assign(ntypes + 1, 0);
+  adapting = false;
+  for (int ifix = 0; ifix < modify->nfix; ifix++) {
+    Fix *fix = modify->fix[ifix];
+    if (utils::strmatch(fix->style, "^adapt")) adapting = true;
+    if (!utils::strmatch(fix->style, "^pour") && !utils::strmatch(fix->style, "^deposit"))
+      continue;
+    for (int t = 1; t <= ntypes; t++) {
+      int itype = t;
+      const auto *rad = static_cast<double *>(fix->extract("radius", itype));
+      if (rad && *rad > 0.0) {
+        type_rmax[t] = MAX(type_rmax[t], *rad);
+        radius_varies[t] = 1;
+      }
+    }
+  }
+  if (adapting) radius_varies.assign(ntypes + 1, 1);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -395,8 +461,8 @@ double PairAggJKR::init_one(int i, int j)
   mix_pair(i, j);
 
   const bool present = type_rmax[i] > 0.0 && type_rmax[j] > 0.0;
-  fixed_flag[i][j] = fixed_flag[j][i] =
-      present && type_rmin[i] == type_rmax[i] && type_rmin[j] == type_rmax[j];
+  fixed_flag[i][j] = fixed_flag[j][i] = present && !radius_varies[i] && !radius_varies[j] &&
+      type_rmin[i] == type_rmax[i] && type_rmin[j] == type_rmax[j];
   double cut = 0.0;
   if (present) {
     // the contact of the largest grains: the constants when all grains of
@@ -420,18 +486,20 @@ void PairAggJKR::check_timestep()
   double period = BIG;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
-      if (type_rmax[i] <= 0.0 || type_rmax[j] <= 0.0 || estar[i][j] <= 0.0) continue;
+      // types with grains now (not only grains fix pour will insert)
+      if (type_rmin[i] == BIG || type_rmin[j] == BIG || estar[i][j] <= 0.0) continue;
       const Contact c = pair_contact(i, j, type_rmin[i], type_rmin[j]);
       const double meff = type_mmin[i] * type_mmin[j] / (type_mmin[i] + type_mmin[j]);
       period = MIN(period, AggJKR::contact_period(c, meff));
     }
   if (period == BIG) return;
-  // 30 steps per period keeps the contact oscillation resolved
-  if (update->dt > period / 30.0 && comm->me == 0) {
+  // one rule: 50 steps per period of the stiffest equilibrium contact
+  if (update->dt > period / STEPS_PER_PERIOD && comm->me == 0) {
     error->warning(FLERR,
-                   "pair aggjkr: timestep {:.4g} is above the stability estimate of the "
-                   "stiffest contact (period {:.4g}); use a timestep of {:.3g} or less",
-                   update->dt, period, period / 50.0);
+                   "pair aggjkr: timestep {:.4g} resolves the period {:.4g} of the stiffest "
+                   "equilibrium contact with fewer than {:.0f} steps; use a timestep of {:.3g} "
+                   "or less",
+                   update->dt, period, STEPS_PER_PERIOD, period / STEPS_PER_PERIOD);
   }
 }
 
@@ -454,7 +522,11 @@ void PairAggJKR::compute(int eflag, int vflag)
   int **firstneigh = list->firstneigh;
   int **firsttouch = fix_history->firstflag;
 
+  // fix adapt may grow grains past the radius the neighbor cutoff was built for
+  if (adapting) check_radii_within_cutoff();
+
   const double ebreak = AggJKR::break_energy_ratio();
+  const double *special_lj = force->special_lj;
   Tally tally;
   ContactBatch &b = *batch;
   b.n = 0;
@@ -472,6 +544,12 @@ void PairAggJKR::compute(int eflag, int vflag)
     const int jnum = numneigh[i];
 
     for (int jj = 0; jj < jnum; jj++) {
+      // bonded pairs with special_bonds factor 0 do not interact (as in
+      // pair granular); other factors do not scale a contact
+      if ((jlist[jj] >> SBBITS) && special_lj[sbmask(jlist[jj])] == 0.0) {
+        touch[jj] = 0;
+        continue;
+      }
       const int j = jlist[jj] & NEIGHMASK;
       const double dx = xi - x[j][0];
       const double dy = yi - x[j][1];
@@ -518,17 +596,13 @@ void PairAggJKR::compute(int eflag, int vflag)
   }
   evaluate_batch(eflag, tally);
 
-  // running totals; damping work counts once per step (not again in setup
-  // of a following run at the same step)
+  // running totals; the damping power enters its time integral once per step
   double *totals = fix_stats->totals;
   totals[FixAggJKRStats::FORMED] += tally.formed;
   totals[FixAggJKRStats::BROKEN] += tally.broken;
   totals[FixAggJKRStats::BREAK_ENERGY] += tally.break_energy;
-  if (update->ntimestep > last_dissipation_step) {
-    if (last_dissipation_step >= 0 || update->ntimestep > update->beginstep)
-      totals[FixAggJKRStats::DAMPING_ENERGY] += tally.power * update->dt;
-    last_dissipation_step = update->ntimestep;
-  }
+  if (step_once.advance(update->ntimestep) && step_once.has_previous())
+    totals[FixAggJKRStats::DAMPING_ENERGY] += tally.power * update->dt;
   pvector[CONTACTS] = tally.contacts;
   pvector[FORMED] = totals[FixAggJKRStats::FORMED];
   pvector[BROKEN] = totals[FixAggJKRStats::BROKEN];
@@ -643,13 +717,23 @@ const PairAggJKR::Material *PairAggJKR::type_material(int itype) const
 
 /* ---------------------------------------------------------------------- */
 
-void *PairAggJKR::extract(const char *str, int &dim)
+/* ----------------------------------------------------------------------
+   grains must not outgrow the radius the cutoff was set for at init
+------------------------------------------------------------------------- */
+
+void PairAggJKR::check_radii_within_cutoff()
 {
-  dim = 2;
-  if (strcmp(str, "estar") == 0) return (void *) estar;
-  if (strcmp(str, "gamma") == 0) return (void *) gamma_ij;
-  if (strcmp(str, "damping") == 0) return (void *) damping_ij;
-  return nullptr;
+  tagint grown = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->radius[i] > type_rmax[atom->type[i]]) grown = MAX(grown, atom->tag[i]);
+  tagint grown_all;
+  MPI_Allreduce(&grown, &grown_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (grown_all)
+    error->all(FLERR,
+               "Pair aggjkr: atom {} grew larger than any grain of its type at the start of "
+               "the run, for which the neighbor cutoff was set, and would miss contacts. With "
+               "fix adapt diameter, grow the grains in several shorter runs",
+               grown_all);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -16,9 +16,11 @@ PairStyle(aggjkr,PairAggJKR);
 #define LMP_PAIR_AGGJKR_H
 
 #include "aggjkr_jkr_law.h"
+#include "aggjkr_step.h"
 #include "pair.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -47,7 +49,6 @@ class PairAggJKR : public Pair {
   void write_data_all(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
   double memory_usage() override;
-  void *extract(const char *, int &) override;
 
   // material of grain type itype (pair_coeff I I); nullptr if not set
   const Material *type_material(int itype) const;
@@ -83,7 +84,10 @@ class PairAggJKR : public Pair {
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
   class FixAggJKRStats *fix_stats;
-  bigint last_dissipation_step;
+  AggJKR::StepOnce step_once;
+  std::vector<int> radius_varies;    // per type: fix pour/deposit/adapt change radii
+  bool adapting;                     // a fix adapt exists
+  std::string id_history, id_stats;  // IDs of the internal fixes
 
   void allocate();
   void set_pair(int, int, const Material &);
@@ -91,6 +95,7 @@ class PairAggJKR : public Pair {
   void read_material_file(const std::string &, int, char **, Material *, int *);
   AggJKR::Contact pair_contact(int, int, double, double) const;
   void check_timestep();
+  void check_radii_within_cutoff();
   int find_touch(int, int) const;
 };
 

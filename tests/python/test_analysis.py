@@ -199,15 +199,31 @@ def test_read_csv_errors(tmp_path):
 
 # ---------------------------------------------------------------- plots and CLI
 
-def test_plots_written(tmp_path):
+def test_plots_show_their_data(tmp_path):
     d = np.linspace(0, 2e-6, 100)
     F = model.aggregate_force(d, 32 * r)
     res = fit.fit_aggregate_force(d, F + 1e-9, 32 * r)
     out = plots.force_displacement(str(tmp_path / "f.png"), d, F, F, np.full(d.size, 8.0), res,
                                    32 * r)
-    assert os.path.getsize(out) > 10000
+    assert os.path.getsize(out) > 0
+    x, y = out.series["top wall"]
+    np.testing.assert_allclose(x, d * 1e6)
+    np.testing.assert_allclose(y, F * 1e6)
+    # the compression-curve figure: the combined model as model.pressure gives
+    # it, and P_dyn rising as phi for a constant speed, falling as 1/phi for
+    # an exp squeeze
     out = plots.compression_curve(str(tmp_path / "p.png"), 32 * r, v_wall=0.31)
-    assert os.path.getsize(out) > 10000
+    x, y = out.series["semi-analytic model"]
+    P, _ = model.pressure(x, 32 * r)
+    np.testing.assert_allclose(y, P)
+    x, y = out.series["dynamic pressure, v_wall = 0.31 m/s"]
+    np.testing.assert_allclose(y / x, 0.5 * 1000 * 0.31 ** 2)
+    h = model.solid_height(200, 32 * r, 12 * 32 * r)
+    out = plots.compression_curve(str(tmp_path / "q.png"), 32 * r, tau=2e-4, solid_height=h)
+    x, y = out.series["dynamic pressure, exp squeeze tau = 0.0002 s"]
+    np.testing.assert_allclose(y * x, 0.5 * 1000 * h ** 2 / 2e-4 ** 2)
+    with pytest.raises(ValueError, match="not both"):
+        plots.compression_curve(str(tmp_path / "z.png"), 32 * r, v_wall=0.31, tau=2e-4)
     with pytest.raises(ValueError, match="no data"):
         plots.force_displacement(str(tmp_path / "x.png"), [], [])
 
@@ -268,14 +284,6 @@ def test_read_ave_time_vector_from_a_run(tmp_path):
     np.testing.assert_allclose(values[1], (np.arange(8) + 0.5) * 0.5e-6)
     with pytest.raises(readers.FormatError):
         readers.read_ave_time(str(tmp_path / "section.txt"))
-
-
-def test_pile_panels(tmp_path):
-    s = np.linspace(0.2, 0.6, 30)
-    out = plots.pile_panels(str(tmp_path / "pile.png"), s, model.Z_str(s),
-                            model.delta_agg(s, 32 * r), np.full(30, 0.1), np.full(30, 0.12),
-                            np.full(30, 0.1), r_agg=32 * r)
-    assert os.path.getsize(out) > 10000
 
 
 def test_model_without_stage_crossing_follows_stage_1_to_phi_max():

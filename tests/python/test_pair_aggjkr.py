@@ -102,7 +102,12 @@ def test_energy_conserved_without_damping(lmp):
 def test_damping_energy_is_what_the_pair_reports(lmp):
     e = oscillating_pair(lmp, 0.7168, 1.5, 20000)
     dissipated = e[-1, 2]
-    assert dissipated > 0.5 * e[0, 0] or dissipated > 0.1 * FC * D0
+    # damping ratio about 0.4: after 20000 steps (160 periods) the pair rests
+    # at delta0, so damping took all the energy between U(1.5 delta0) and
+    # U(delta0), from the numpy JKR energy (independent of the C++ code)
+    released = (jkr.energy_ratio(jkr.contact_radius_ratio(1.5)) - jkr.energy_ratio(1.0)) * FC * D0
+    assert e[-1, 0] < 1e-6 * released                 # at rest
+    assert dissipated == pytest.approx(released, rel=1e-3)
     # kinetic + pair energy + dissipated stays constant
     assert np.abs(e[:, 3] - e[0, 3]).max() < 2e-3 * dissipated
 
@@ -343,10 +348,23 @@ def test_large_timestep_warns(tmp_path):
     lmp.command("run 0")
     lmp.close()
     text = open(log).read()
-    assert "above the stability estimate" in text
+    assert "fewer than 50 steps" in text
     # the suggested value: contact period / 50 for the lightest pair
     period = 2 * np.pi * np.sqrt((MASS / 2) / (1.2 * FC / D0))
     assert f"{period / 50:.3g}" in text
+
+
+@pytest.mark.parametrize("steps_per_period, warns", [(49.0, True), (51.0, False)])
+def test_timestep_warning_is_one_rule(tmp_path, steps_per_period, warns):
+    """The warning fires above period/50 and recommends period/50: one rule."""
+    period = 2 * np.pi * np.sqrt((MASS / 2) / (1.2 * FC / D0))
+    log = str(tmp_path / "log.lammps")
+    lmp = new_lammps(log)
+    two_grains(lmp)
+    lmp.command(f"timestep {period / steps_per_period:.10g}")
+    lmp.command("run 0")
+    lmp.close()
+    assert ("fewer than 50 steps" in open(log).read()) == warns
 
 
 def test_single_for_pair_local(lmp):

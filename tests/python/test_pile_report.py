@@ -134,6 +134,19 @@ def test_report_writes_every_figure_and_table(tmp_path):
     run_dir.mkdir()
     make_run(run_dir)
     assert main(["pile-report", str(run_dir), "--r-agg", str(R_AGG_R), "--out", str(out)]) == 0
+    drawn = pile_report.report(str(run_dir), R_AGG_R, str(tmp_path / "again"))
+    # what the pressure figure shows: the file's P_top, the model, and the
+    # P_dyn of this exp squeeze, 1/2 rho h^2 / (phi tau^2)
+    x, y = drawn["pressure"].series[r"$P_{\rm top}$"]
+    rows = curve_rows()
+    np.testing.assert_allclose(x, rows[:, 3], rtol=1e-9)
+    np.testing.assert_allclose(y, rows[:, 4], rtol=1e-9)
+    x, y = drawn["pressure"].series[r"$P_{\rm dyn}$ of this squeeze"]
+    np.testing.assert_allclose((y * x)[1:-1], 0.5 * P.rho * H ** 2 / TAU ** 2, rtol=1e-3)
+    x, y = drawn["Z_str"].series[r"$(6/0.64)\,\phi_{\rm str}$"]
+    np.testing.assert_allclose(y, 6 / 0.64 * x)
+    x, y = drawn["Z"].series[r"$20(\phi-\phi_3)$, $\phi_3$ = 0.247"]
+    np.testing.assert_allclose(y, 20 * (x - (0.3 - 0.02 * 32 / 12)))
     names = sorted(os.listdir(out))
     assert names == sorted([f + ".png" for f in pile_report.FIGURES] + ["summary.md"])
     text = (out / "summary.md").read_text()

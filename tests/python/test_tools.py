@@ -166,9 +166,10 @@ def test_pile_aggregates_apart(pile):
     x[:, 2] = d.x[:, 2]
     tree = cKDTree(np.mod(x, [L[0], L[1], 1e3]), boxsize=[L[0], L[1], 1e3])
     pairs = np.array(sorted(tree.query_pairs(2 * r * (1 - 1e-9))))
-    if len(pairs):
-        assert np.all(d.mol[pairs[:, 0]] == d.mol[pairs[:, 1]]), \
-            "grains of different aggregates closer than 2r"
+    # neighbours inside an aggregate sit at 2r - delta0: there are such pairs
+    assert len(pairs) > 0.5 * len(d.mol)
+    assert np.all(d.mol[pairs[:, 0]] == d.mol[pairs[:, 1]]), \
+        "grains of different aggregates closer than 2r"
 
 
 def test_pile_reads_into_lammps(pile):

@@ -131,7 +131,11 @@ TEST(JKRLaw, StiffnessAtEquilibrium)
   EXPECT_NEAR(stiffness_ratio(1.0), 1.2, 1e-15);
   EXPECT_NEAR(1.2 * c.Fc / c.delta0, 55.4, 0.1);    // N/m, REFERENCE section 2
   const double m = 1000.0 * 4.0 / 3.0 * JKR_PI * r * r * r;
-  EXPECT_NEAR(contact_period(c, 0.5 * m) * 1e9, 1.23, 0.01);
+  // 2 pi sqrt(m_eff / k) with k = 6 Fc / (5 delta0) from Table 1 of the
+  // paper (delta0 = 1.020 nm, Fc = 47.12 nN): 1.2214 ns; Table 1 has 4 digits
+  const double k_table = 6.0 * 47.12e-9 / (5.0 * 1.020e-9);
+  const double period_table = 2.0 * JKR_PI * std::sqrt(0.5 * m / k_table);
+  EXPECT_NEAR(contact_period(c, 0.5 * m) / period_table, 1.0, 5e-4);
 }
 
 TEST(JKRLaw, Hysteresis)

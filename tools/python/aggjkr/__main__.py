@@ -83,7 +83,7 @@ def main(argv=None):
             print(f"wrote {a.out}")
         elif a.cmd == "pile-report":
             from . import pile_report
-            for path in pile_report.report(a.dir, a.r_agg, a.out):
+            for path in pile_report.report(a.dir, a.r_agg, a.out).values():
                 print(f"wrote {path}")
     except (readers.FormatError, ValueError, OSError) as e:
         print(f"aggjkr: error: {e}", file=sys.stderr)

@@ -18,7 +18,7 @@ import numpy as np  # noqa: E402
 from matplotlib.collections import PatchCollection  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
-from . import model  # noqa: E402
+from . import model, plots  # noqa: E402
 from .pile import Run, nearest, pressure_table, first_crossing, read_snapshot, rotation_drop  # noqa: E402
 
 # phi of the paper's snapshot figures (Figs. 4, 5: initial, 0.160, 0.292,
@@ -34,9 +34,7 @@ FIGURES = ("pressure", "Z_str", "delta_agg", "delta_agg_cdf", "angles", "velocit
 
 
 def _save(fig, path):
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    return plots.finish(fig, path, dpi=110)
 
 
 def fig_pressure(run, r_agg, p, path):
@@ -55,7 +53,8 @@ def fig_pressure(run, r_agg, p, path):
     # P_dyn = 1/2 rho phi v_wall^2 with the speed the wall actually had:
     # for an exp squeeze v_wall = L_z / tau and this falls as 1/phi
     pdyn = model.P_dyn(phi, run.v_wall(), p)
-    ax.fill_between(phi, 1e-3, pdyn, color="0.85", label=r"$P_{\rm dyn}$ of this squeeze")
+    ax.fill_between(phi, 1e-3, pdyn, color="0.85")
+    ax.plot(phi, pdyn, color="0.6", lw=0.8, label=r"$P_{\rm dyn}$ of this squeeze")
     ax.set_yscale("log")
     pos = np.concatenate([c["P_top"][c["P_top"] > 0], c["P_bottom"][c["P_bottom"] > 0]])
     ax.set_ylim(max(0.3, pos.min() if len(pos) else 1.0) / 3, max(P[np.isfinite(P)].max(), pos.max() if len(pos) else 1) * 3)
@@ -64,7 +63,7 @@ def fig_pressure(run, r_agg, p, path):
     ax.set_ylabel("pressure (Pa)")
     ax.legend(fontsize=7, loc="upper left")
     ax.set_title(f"r_agg = {r_agg / p.r:.0f} r, tau = {run.tau():.3g} s")
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def fig_Z_str(run, p, path):
@@ -77,7 +76,7 @@ def fig_Z_str(run, p, path):
     ax.set_xlabel(r"$\phi_{\rm str}$")
     ax.set_ylabel(r"$\langle Z_{\rm str}\rangle$")
     ax.legend(fontsize=8)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def fig_delta_agg(run, r_agg, p, path):
@@ -90,7 +89,7 @@ def fig_delta_agg(run, r_agg, p, path):
     ax.set_xlabel(r"$\phi_{\rm str}$")
     ax.set_ylabel(r"$\langle\delta_{\rm agg}\rangle / r_\bullet$")
     ax.legend(fontsize=7)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def _contacts_phi_str(run, p):
@@ -109,7 +108,7 @@ def fig_delta_cdf(run, p, path):
     ax.set_xlabel(r"$\delta_{\rm agg} / r_\bullet$")
     ax.set_ylabel("cumulative fraction")
     ax.legend(fontsize=7)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def fig_angles(run, p, path):
@@ -132,7 +131,7 @@ def fig_angles(run, p, path):
     a2.set_xlabel(r"$\phi_{\rm str}$")
     a2.set_ylabel(r"fraction of contacts within 60$^\circ$ of z")
     a2.legend(fontsize=7)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def fig_velocities(run, p, path):
@@ -146,7 +145,7 @@ def fig_velocities(run, p, path):
     ax.set_xlabel(r"$\phi_{\rm str}$")
     ax.set_ylabel("velocity (m/s)")
     ax.legend(fontsize=8)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def fig_Z(run, r_agg, p, path):
@@ -161,7 +160,7 @@ def fig_Z(run, r_agg, p, path):
     ax.set_xlabel(r"$\phi$")
     ax.set_ylabel(r"$\langle Z\rangle$")
     ax.legend(fontsize=8)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def fig_phi_sect(run, path):
@@ -176,7 +175,7 @@ def fig_phi_sect(run, path):
     ax.set_xlabel(r"$\phi_{\rm sect}(z)$ (dotted: $\phi$)")
     ax.set_ylabel(r"$z / L_z$")
     ax.legend(fontsize=7)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def _snapshot_choice(run):
@@ -213,7 +212,7 @@ def fig_cross_sections(run, p, path):
         ax.set_title(rf"$\phi$ = {phi:.3f}", fontsize=9)
         ax.set_xlabel(r"$x / r_\bullet$")
     np.atleast_1d(axes)[0].set_ylabel(r"$y / r_\bullet$")
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def fig_snapshots(run, p, path):
@@ -237,7 +236,7 @@ def fig_snapshots(run, p, path):
         ax.set_xticks([])
         ax.set_yticks([])
         ax.tick_params(labelsize=6)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def summary(run, r_agg, p):
@@ -274,7 +273,8 @@ def summary(run, r_agg, p):
 
 
 def report(directory, r_agg_r, outdir, params=None):
-    """Write every figure and summary.md into outdir; return their paths."""
+    """Write every figure and summary.md into outdir; return {name: path}
+    (plots.Plotted: each figure's curves in .series)."""
     p = params or model.DEFAULT
     r_agg = r_agg_r * p.r
     run = Run(directory)
@@ -285,23 +285,28 @@ def report(directory, r_agg_r, outdir, params=None):
     scratch = tempfile.mkdtemp(prefix=".pile-report-", dir=parent)
     try:
         f = lambda name: os.path.join(scratch, name + ".png")
-        fig_pressure(run, r_agg, p, f("pressure"))
-        fig_Z_str(run, p, f("Z_str"))
-        fig_delta_agg(run, r_agg, p, f("delta_agg"))
-        fig_delta_cdf(run, p, f("delta_agg_cdf"))
-        fig_angles(run, p, f("angles"))
-        fig_velocities(run, p, f("velocities"))
-        fig_Z(run, r_agg, p, f("Z"))
-        fig_phi_sect(run, f("phi_sect"))
-        fig_cross_sections(run, p, f("cross_sections"))
-        fig_snapshots(run, p, f("snapshots"))
+        drawn = {
+            "pressure": fig_pressure(run, r_agg, p, f("pressure")),
+            "Z_str": fig_Z_str(run, p, f("Z_str")),
+            "delta_agg": fig_delta_agg(run, r_agg, p, f("delta_agg")),
+            "delta_agg_cdf": fig_delta_cdf(run, p, f("delta_agg_cdf")),
+            "angles": fig_angles(run, p, f("angles")),
+            "velocities": fig_velocities(run, p, f("velocities")),
+            "Z": fig_Z(run, r_agg, p, f("Z")),
+            "phi_sect": fig_phi_sect(run, f("phi_sect")),
+            "cross_sections": fig_cross_sections(run, p, f("cross_sections")),
+            "snapshots": fig_snapshots(run, p, f("snapshots")),
+        }
         with open(os.path.join(scratch, "summary.md"), "w") as fh:
             fh.write("\n".join(summary(run, r_agg, p)) + "\n")
         os.makedirs(outdir, exist_ok=True)
-        written = []
+        written = {}
         for name in sorted(os.listdir(scratch)):
-            shutil.move(os.path.join(scratch, name), os.path.join(outdir, name))
-            written.append(os.path.join(outdir, name))
+            dest = os.path.join(outdir, name)
+            shutil.move(os.path.join(scratch, name), dest)
+            key = os.path.splitext(name)[0]
+            written[key] = plots.Plotted(dest)
+            written[key].series = drawn[key].series if key in drawn else {}
         return written
     finally:
         shutil.rmtree(scratch, ignore_errors=True)

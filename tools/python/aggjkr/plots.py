@@ -8,6 +8,32 @@ import numpy as np  # noqa: E402
 from . import model  # noqa: E402
 
 
+class Plotted(str):
+    """The path of a written figure; .series maps the label of each curve
+    drawn (lines and markers) to its (x, y) data, so that tests and users
+    can check what a figure shows."""
+    series = {}
+
+
+def finish(fig, out, dpi=120):
+    """Lay out, write and close a figure; return it as a Plotted path."""
+    series = {}
+    for n, ax in enumerate(fig.get_axes()):
+        for line in ax.get_lines():
+            label = line.get_label()
+            if label.startswith("_"):
+                continue
+            key = label if label not in series else f"{label} [{n}]"
+            series[key] = (np.asarray(line.get_xdata(), dtype=float),
+                           np.asarray(line.get_ydata(), dtype=float))
+    fig.tight_layout()
+    fig.savefig(out, dpi=dpi)
+    plt.close(fig)
+    path = Plotted(out)
+    path.series = series
+    return path
+
+
 def _nonempty(name, *arrays):
     for a in arrays:
         a = np.asarray(a, dtype=float)
@@ -44,10 +70,7 @@ def force_displacement(out, delta_wall, F_top, F_bottom=None, Z_agg=None, fit=No
         axes[1, 0].plot(d_um, Z_agg, lw=1)
         axes[1, 0].set_ylabel(r"$\langle Z_{\rm agg}\rangle$")
     axes[-1, 0].set_xlabel(r"$\delta_{\rm wall}$ (µm)")
-    fig.tight_layout()
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    return out
+    return finish(fig, out)
 
 
 def compression_curve(out, r_agg, phi=None, P_top=None, P_bottom=None, v_wall=None,
@@ -73,58 +96,21 @@ def compression_curve(out, r_agg, phi=None, P_top=None, P_bottom=None, v_wall=No
             ax.plot(phi, P_bottom, "C1.", ms=2, label=r"$P_{\rm bottom}$")
     if v_wall is not None and tau is not None:
         raise ValueError("compression_curve: give v_wall (constant speed) or tau (exp), not both")
+    pdyn, label = None, None
     if v_wall is not None:
-        ax.fill_between(grid, 1e-3, model.P_dyn(grid, v_wall, p), color="0.85",
-                        label=f"dynamic pressure, v_wall = {v_wall:g} m/s")
+        pdyn, label = model.P_dyn(grid, v_wall, p), f"dynamic pressure, v_wall = {v_wall:g} m/s"
     if tau is not None:
         if solid_height is None:
             raise ValueError("compression_curve: an exp squeeze needs solid_height = L_z phi")
-        ax.fill_between(grid, 1e-3, model.P_dyn_exp(grid, tau, solid_height, p), color="0.85",
-                        label=f"dynamic pressure, exp squeeze tau = {tau:g} s")
+        pdyn = model.P_dyn_exp(grid, tau, solid_height, p)
+        label = f"dynamic pressure, exp squeeze tau = {tau:g} s"
+    if pdyn is not None:
+        ax.fill_between(grid, 1e-3, pdyn, color="0.85")
+        ax.plot(grid, pdyn, color="0.6", lw=0.8, label=label)
     ax.set_yscale("log")
     ax.set_ylim(1.0, 1e9)
     ax.set_xlabel(r"filling factor $\phi$")
     ax.set_ylabel("pressure (Pa)")
     ax.legend(fontsize=8)
     ax.set_title(title or f"r_agg = {r_agg / p.r:.0f} r")
-    fig.tight_layout()
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    return out
-
-
-def pile_panels(out, phi_str, Z_str=None, delta_agg=None, V_tra=None, V_rot=None, V_ch=None,
-                r_agg=None, params=None):
-    """<Z_str>, <delta_agg> and V_rot,RMS / V_tra,RMS against phi_str (what
-    examples/pile-compression writes), with the model's <Z_str> and
-    <delta_agg> and the characteristic velocity V_ch."""
-    _nonempty("pile_panels", phi_str)
-    p = params or model.DEFAULT
-    fig, axes = plt.subplots(3, 1, figsize=(6, 8), sharex=True)
-    s = np.asarray(phi_str, dtype=float)
-    grid = np.linspace(max(s.min(), 0.16), max(s.max(), 0.2), 200)
-    if Z_str is not None:
-        axes[0].plot(s, Z_str, "C0.", ms=3, label="run")
-    axes[0].plot(grid, model.Z_str(grid, p), "k--", label=r"$(6/0.64)\,\phi_{\rm str}$")
-    axes[0].set_ylabel(r"$\langle Z_{\rm str}\rangle$")
-    axes[0].legend(fontsize=8)
-    if delta_agg is not None:
-        axes[1].plot(s, np.asarray(delta_agg) / p.r, "C0.", ms=3, label="run")
-    if r_agg is not None:
-        axes[1].plot(grid, model.delta_agg(grid, r_agg, p) / p.r, "k--", label="model")
-    axes[1].set_ylabel(r"$\langle\delta_{\rm agg}\rangle / r_\bullet$")
-    axes[1].legend(fontsize=8)
-    if V_tra is not None:
-        axes[2].plot(s, V_tra, "C3.", ms=3, label=r"$V_{\rm tra,RMS}$")
-    if V_rot is not None:
-        axes[2].plot(s, V_rot, "C0.", ms=3, label=r"$V_{\rm rot,RMS}$")
-    if V_ch is not None:
-        axes[2].plot(s, V_ch, "0.5", ls=":", label=r"$V_{\rm ch}$")
-    axes[2].set_yscale("log")
-    axes[2].set_ylabel("velocity (m/s)")
-    axes[2].set_xlabel(r"$\phi_{\rm str}$")
-    axes[2].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    return out
+    return finish(fig, out)
