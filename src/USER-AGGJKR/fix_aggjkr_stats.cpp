@@ -4,7 +4,7 @@
 
 #include "fix_aggjkr_stats.h"
 
-#include "aggjkr_step.h"
+#include "aggjkr_restart.h"
 #include "comm.h"
 
 using namespace LAMMPS_NS;

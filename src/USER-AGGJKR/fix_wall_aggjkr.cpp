@@ -6,6 +6,8 @@
 
 #include "fix_wall_aggjkr.h"
 
+#include "aggjkr_restart.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -135,7 +137,9 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
   restart_peratom = 1;
   create_attribute = 1;
 
-  t_origin = simulation_time();
+  elapsed_time = 0.0;
+  prev_force[0] = prev_force[1] = 0.0;
+  prev_position[0] = prev_position[1] = 0.0;
   for (double &s : step_sum) s = 0.0;
   for (double &t : totals) t = 0.0;
   reduced = false;
@@ -214,11 +218,11 @@ void FixWallAggJKR::init()
 
 /* ---------------------------------------------------------------------- */
 
-void FixWallAggJKR::setup(int vflag)
+void FixWallAggJKR::setup(int /*vflag*/)
 {
   if (!checked_start) check_grains_inside();
   checked_start = true;
-  post_force(vflag);
+  apply_walls(false);
 }
 
 /* ----------------------------------------------------------------------
@@ -272,17 +276,6 @@ FixWallAggJKR *FixWallAggJKR::find(LAMMPS *lmp, const std::string &id, const std
 
 /* ---------------------------------------------------------------------- */
 
-double FixWallAggJKR::simulation_time() const
-{
-  // LAMMPS's own clock (thermo keyword 'time'): it carries on across
-  // timestep changes, reset_timestep and restart files
-  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
-}
-
-double FixWallAggJKR::elapsed() const
-{
-  return simulation_time() - t_origin;
-}
 
 double FixWallAggJKR::top_position(double t) const
 {
@@ -349,6 +342,13 @@ double FixWallAggJKR::wall_force(int i, int wall, double delta, double rate, dou
 
 void FixWallAggJKR::post_force(int /*vflag*/)
 {
+  // a step of the run: the grains moved on by dt, and so does the wall
+  elapsed_time += update->dt;
+  apply_walls(true);
+}
+
+void FixWallAggJKR::apply_walls(bool step_taken)
+{
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
@@ -380,11 +380,12 @@ void FixWallAggJKR::post_force(int /*vflag*/)
     step_sum[1] += ft;
   }
 
-  // running totals, once per step: work by the walls (trapezoid in the
-  // force over each wall displacement) and damping losses
-  if (step_once.advance(update->ntimestep)) {
+  // running totals at each step of a run (not in the setup of one): work by
+  // the walls (trapezoid in the force over each wall displacement since the
+  // previous evaluation) and damping losses
+  {
     const double pos[2] = {zlo, ztop};
-    if (step_once.has_previous()) {
+    if (step_taken) {
       // a wall moving by dz does work F_wall_on_grains . dz on the grains:
       // +F at the bottom (force up, dz up), -F at the top
       totals[0] += 0.5 * (prev_force[0] + step_sum[0]) * (pos[0] - prev_position[0]);
@@ -458,11 +459,8 @@ void FixWallAggJKR::write_restart(FILE *fp)
 
 void FixWallAggJKR::restart(char *buf)
 {
-  double t;
-  AggJKR::read_summed(buf, comm->me, &t, 1, totals, 4);
-  t_origin = simulation_time() - t;
+  AggJKR::read_summed(buf, comm->me, &elapsed_time, 1, totals, 4);
   checked_start = true;    // a continued run, not a start
-  step_once.restart();
   restored = true;
 }
 

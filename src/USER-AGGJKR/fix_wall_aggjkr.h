@@ -19,7 +19,6 @@ FixStyle(wall/aggjkr,FixWallAggJKR);
 #include "fix.h"
 
 #include "aggjkr_jkr_law.h"
-#include "aggjkr_step.h"
 
 #include <string>
 
@@ -78,18 +77,18 @@ class FixWallAggJKR : public Fix {
   double mat_E, mat_nu, mat_gamma, mat_damping;
   class PairAggJKR *pair;
 
-  // time since the fix was created (restart files keep it)
-  double t_origin;    // simulation time at creation
-  double simulation_time() const;
-  double elapsed() const;
+  // time the grains have been integrated since the fix was created: dt
+  // per step of a run, kept in restart files; unlike LAMMPS's clock it
+  // does not go back to zero with reset_timestep
+  double elapsed_time;
+  double elapsed() const { return elapsed_time; }
 
   double **state;    // per grain: in contact with bottom [0] / top [1] wall
 
   // this rank's share of the current step and of the running totals
   double step_sum[5];    // F_bottom, F_top, wall energy, contacts bottom, contacts top
   double totals[4];      // work bottom, work top, damping energy, break energy
-  double prev_force[2], prev_position[2];
-  AggJKR::StepOnce step_once;
+  double prev_force[2], prev_position[2];    // at the previous evaluation
   bool reduced;
   double global[NVECTOR];
   bool checked_start;
@@ -97,6 +96,7 @@ class FixWallAggJKR : public Fix {
   AggJKR::Contact wall_contact(int itype, double radius) const;
   double wall_force(int i, int wall, double delta, double rate, double &power);
   void reduce();
+  void apply_walls(bool step_taken);
   void check_grains_inside();
 };
 

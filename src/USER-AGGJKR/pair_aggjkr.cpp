@@ -596,13 +596,13 @@ void PairAggJKR::compute(int eflag, int vflag)
   }
   evaluate_batch(eflag, tally);
 
-  // running totals; the damping power enters its time integral once per step
+  // running totals; the damping power enters its time integral at each
+  // step of a run, not when the setup of a run evaluates the forces
   double *totals = fix_stats->totals;
   totals[FixAggJKRStats::FORMED] += tally.formed;
   totals[FixAggJKRStats::BROKEN] += tally.broken;
   totals[FixAggJKRStats::BREAK_ENERGY] += tally.break_energy;
-  if (step_once.advance(update->ntimestep) && step_once.has_previous())
-    totals[FixAggJKRStats::DAMPING_ENERGY] += tally.power * update->dt;
+  if (!update->setupflag) totals[FixAggJKRStats::DAMPING_ENERGY] += tally.power * update->dt;
   pvector[CONTACTS] = tally.contacts;
   pvector[FORMED] = totals[FixAggJKRStats::FORMED];
   pvector[BROKEN] = totals[FixAggJKRStats::BROKEN];

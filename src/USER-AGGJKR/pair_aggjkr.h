@@ -16,7 +16,6 @@ PairStyle(aggjkr,PairAggJKR);
 #define LMP_PAIR_AGGJKR_H
 
 #include "aggjkr_jkr_law.h"
-#include "aggjkr_step.h"
 #include "pair.h"
 
 #include <string>
@@ -84,7 +83,6 @@ class PairAggJKR : public Pair {
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
   class FixAggJKRStats *fix_stats;
-  AggJKR::StepOnce step_once;
   std::vector<int> radius_varies;    // per type: fix pour/deposit/adapt change radii
   bool adapting;                     // a fix adapt exists
   std::string id_history, id_stats;  // IDs of the internal fixes

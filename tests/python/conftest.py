@@ -108,3 +108,13 @@ def read_state(path):
     start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
     a = np.loadtxt(lines[start:], ndmin=2)
     return a[np.argsort(a[:, 0])]
+
+
+# the LAMMPS version under test, as YYYYMMDD; some features are newer than
+# the oldest supported version (29Sep2021)
+LAMMPS_DATE = int(os.environ.get("AGGJKR_LAMMPS_DATE", "20250204"))
+
+
+def needs_lammps(date, what):
+    """Skip a test on LAMMPS versions older than date (YYYYMMDD)."""
+    return pytest.mark.skipif(LAMMPS_DATE < date, reason=f"{what} needs LAMMPS {date} or newer")

@@ -1,47 +1,19 @@
 /* -*- c++ -*- ----------------------------------------------------------
    USER-AGGJKR package for LAMMPS
 
-   Bookkeeping shared by pair aggjkr and fix wall/aggjkr: running totals
-   that are integrated over time once per timestep, and carried through
-   restart files as sums over ranks.
+   Running totals of pair aggjkr and fix wall/aggjkr (energies, contact
+   counters) in restart files: written as sums over ranks, read back so that
+   the sum is the same on any number of ranks.
 ------------------------------------------------------------------------- */
 
-#ifndef LMP_AGGJKR_STEP_H
-#define LMP_AGGJKR_STEP_H
-
-#include "lmptype.h"
+#ifndef LMP_AGGJKR_RESTART_H
+#define LMP_AGGJKR_RESTART_H
 
 #include <cstdio>
 #include <cstring>
 #include <mpi.h>
 
 namespace AggJKR {
-using LAMMPS_NS::bigint;
-
-/* Forces are evaluated more than once at some timesteps (the setup of a
-   following run, 'run 0'), and a rate such as the damping power must enter
-   its time integral once per step. advance() is told the step of each
-   evaluation and says whether it is a new one; has_previous() whether an
-   earlier step exists to integrate from (not at the first evaluation, nor
-   after a restart). A step counter that goes back (reset_timestep) is a new
-   step too. */
-class StepOnce {
- public:
-  bool advance(bigint step)
-  {
-    if (seen && step == last) return false;
-    previous = seen;
-    seen = true;
-    last = step;
-    return true;
-  }
-  bool has_previous() const { return previous; }
-  void restart() { seen = previous = false; }
-
- private:
-  bigint last = -1;
-  bool seen = false, previous = false;
-};
 
 /* Running totals kept as per-rank shares (the global value is their sum).
    In a restart file: 'head' values as given, then the summed totals; rank 0

@@ -1,0 +1,319 @@
+"""LAMMPS workflows around the package's styles: each works, or stops with
+an error that names the cause. Forces are checked against the numpy JKR
+law with numpy's polynomial roots (independent of the C++ closed form)."""
+import os
+import tempfile
+
+import numpy as np
+import pytest
+
+from aggjkr import jkr
+from aggjkr.readers import compute_vector, fix_vector
+from conftest import (ICE_FILE, ICE_PAIR, R_GRAIN, TWO_GRAINS, force_on, jkr_stat, needs_lammps,
+                      new_lammps, roots_force)
+
+D0, FC = ICE_PAIR.delta0, ICE_PAIR.Fc
+
+
+def raises(commands, needle):
+    """The commands stop with a LAMMPS error whose full text (from the log:
+    the Python exception holds only its first 100 characters) has needle."""
+    with tempfile.TemporaryDirectory() as d:
+        log = os.path.join(d, "log.lammps")
+        lmp = new_lammps(log)
+        with pytest.raises(Exception):
+            lmp.commands_string(commands)
+        lmp.close()
+        text = open(log).read()
+    errors = [l for l in text.splitlines() if l.startswith("ERROR")]
+    assert errors and needle in errors[-1], errors
+    return errors[-1]
+
+
+# ---------------------------------------------------------------- bad material and grains
+
+def test_zero_surface_energy_is_refused():
+    raises(TWO_GRAINS + "pair_style aggjkr\npair_coeff * * 7e9 0.25 0.0 0.0\n",
+           "gamma = 0 must be > 0")
+
+
+def test_zero_surface_energy_of_wall_material_is_refused():
+    raises(TWO_GRAINS.replace("boundary p p p", "boundary p p f") +
+           "pair_style aggjkr\npair_coeff * * {}\n".format(f"{ICE_FILE} ice") +
+           "fix w all wall/aggjkr zlo -5e-7 zhi 5e-7 material 7e9 0.25 0 0.7\n", "gamma > 0")
+
+
+def test_grain_of_radius_zero_is_refused():
+    raises(TWO_GRAINS + f"set atom 2 diameter 0\npair_style aggjkr\npair_coeff * * {ICE_FILE} ice\n"
+           "run 0\n", "atom 2 has radius 0")
+
+
+def test_malformed_material_file_is_a_lammps_error(tmp_path):
+    bad = tmp_path / "bad.aggjkr"
+    bad.write_text("# UNITS: si\nice 7e9 0.25 zero 0.7168\n")
+    msg = raises(TWO_GRAINS + f"pair_style aggjkr\npair_coeff * * {bad} ice\n",
+                 "cannot read material file")
+    assert "name E nu gamma C_D" in msg
+
+
+# ---------------------------------------------------------------- time
+
+WALL_DECK = TWO_GRAINS.replace("boundary p p p", "boundary p p f") + f"""
+pair_style aggjkr
+pair_coeff * * {ICE_FILE} ice
+set atom 2 x 1.99e-7
+fix walls all wall/aggjkr zlo -5e-7 zhi 1.005e-7 squeeze exp 1e-6
+fix nve all nve
+"""
+
+
+def test_reset_timestep_changes_nothing():
+    """The top wall moves with the time the grains were integrated: a run
+    of 2000 steps, reset_timestep 0 (which also zeroes LAMMPS's own clock)
+    and 1000 more steps ends where 3000 straight steps do: wall position,
+    wall work, damping and break totals of the wall and the pair."""
+    def totals(commands):
+        lmp = new_lammps()
+        lmp.commands_string(WALL_DECK + "compute jkr all pair aggjkr\n"
+                            "thermo_style custom step c_jkr[4]\n" + commands)
+        v = np.r_[fix_vector(lmp, "walls", 13), jkr_stat(lmp, 4)]
+        lmp.close()
+        return v
+    straight = totals("run 3000\n")
+    reset = totals("run 2000\nreset_timestep 0\nrun 1000\n")
+    expect = -5e-7 + (1.005e-7 + 5e-7) * np.exp(-3000 * 1e-11 / 1e-6)
+    assert straight[5] == pytest.approx(expect, rel=1e-12)
+    assert straight[9] != 0 and straight[11] > 0 and straight[13] > 0
+    np.testing.assert_allclose(reset, straight, rtol=1e-9, atol=0)
+
+
+def test_timestep_change_keeps_the_squeeze():
+    lmp = new_lammps()
+    lmp.commands_string(WALL_DECK + "run 1000\ntimestep 2e-11\nrun 500\n")
+    top = fix_vector(lmp, "walls", 13)[5]
+    lmp.close()
+    t = 1000 * 1e-11 + 500 * 2e-11
+    assert top == pytest.approx(-5e-7 + 6.005e-7 * np.exp(-t / 1e-6), rel=1e-12)
+
+
+def test_respa_is_refused():
+    raises(WALL_DECK + "run_style respa 2 2\nrun 1\n", "run_style respa")
+
+
+# ---------------------------------------------------------------- grains that change or arrive
+
+@needs_lammps(20220000, "fix adapt diameter (atom_style sphere 1)")
+def test_fix_adapt_diameter_uses_the_new_radius():
+    """Cached per-type constants would keep the old radius: after fix adapt
+    shrinks both grains to 0.9 r the force is the JKR force of R* = 0.45 r."""
+    lmp = new_lammps()
+    lmp.commands_string(TWO_GRAINS.replace("atom_style sphere", "atom_style sphere 1") + f"""
+pair_style aggjkr
+pair_coeff * * {ICE_FILE} ice
+compute jkr all pair aggjkr
+variable d equal 1.8e-7
+fix shrink all adapt 1 atom diameter v_d reset no
+run 1
+""")
+    small = jkr.Contact.pair(0.9 * R_GRAIN, 7e9, 0.25, 0.1, 0.7168)
+    s = 0.5
+    lmp.command(f"set atom 2 x {1.8e-7 - s * small.delta0:.17g}")
+    lmp.command("set atom 2 vx 0 vy 0 vz 0")
+    lmp.command("run 0")
+    f = force_on(lmp, 2)[0]
+    lmp.close()
+    assert f == pytest.approx(roots_force(small, s), rel=1e-9)
+
+
+@needs_lammps(20220000, "fix adapt diameter (atom_style sphere 1)")
+def test_fix_adapt_growing_past_the_cutoff_is_refused():
+    raises(TWO_GRAINS.replace("atom_style sphere", "atom_style sphere 1") + f"""
+pair_style aggjkr
+pair_coeff * * {ICE_FILE} ice
+variable d equal 2.2e-7
+fix grow all adapt 1 atom diameter v_d reset no
+run 2
+""", "grew larger than any grain of its type")
+
+
+def test_deposited_grains_of_a_new_type_touch(tmp_path):
+    """Type 2 has no grains when the run starts; fix deposit drops one (a
+    molecule file with its diameter) onto a type-1 grain: the cutoff covers
+    it and the contact forms."""
+    mol = tmp_path / "grain.mol"
+    mol.write_text("one grain\n\n1 atoms\n\nCoords\n\n1 0 0 0\n\nTypes\n\n1 2\n\n"
+                   "Diameters\n\n1 2e-7\n\nMasses\n\n1 4.18879e-18\n")
+    lmp = new_lammps()
+    lmp.commands_string(f"""
+units si
+atom_style sphere
+boundary p p f
+region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
+create_box 2 box
+create_atoms 1 single 0 0 -2e-7
+set type 1 diameter 2e-7
+set type 1 density 1000
+comm_modify vel yes
+neighbor 2e-8 bin
+neigh_modify delay 0 every 1 check yes
+pair_style aggjkr
+pair_coeff * * {ICE_FILE} ice ice
+compute jkr all pair aggjkr
+molecule grain {mol}
+region slot block -1e-9 1e-9 -1e-9 1e-9 1e-9 2e-9
+fix drop all deposit 1 0 1 12345 region slot mol grain vz -1 -1 near 1e-9 units box
+group base type 1
+fix hold base setforce 0 0 0
+fix nve all nve
+timestep 1e-11
+run 2000
+""")
+    formed = jkr_stat(lmp, 2)
+    natoms = lmp.get_natoms()
+    lmp.close()
+    assert natoms == 2
+    assert formed >= 1
+
+
+# ---------------------------------------------------------------- styles combined
+
+def test_hybrid_with_null_types_and_a_wall_on_one_of_them():
+    """Type 1 is aggjkr, type 2 another style: pair_coeff * * FILE takes NULL,
+    and the wall needs the material of its own group's types only."""
+    lmp = new_lammps()
+    lmp.commands_string(f"""
+units si
+atom_style sphere
+boundary p p f
+region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
+create_box 2 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single 1.99e-7 0 0
+create_atoms 2 single 0 3e-7 0
+set group all diameter 2e-7
+set group all density 1000
+comm_modify vel yes
+neighbor 2e-8 bin
+pair_style hybrid aggjkr zero 1e-7
+pair_coeff * * aggjkr {ICE_FILE} ice NULL
+pair_coeff 1 2 zero
+pair_coeff 2 2 zero
+group grains type 1
+fix walls grains wall/aggjkr zlo -5e-7 zhi 5e-7
+run 0
+""")
+    f = force_on(lmp, 2)[0]
+    lmp.close()
+    s = (2e-7 - 1.99e-7) / D0
+    assert f == pytest.approx(roots_force(ICE_PAIR, s), rel=1e-9)
+
+
+def test_two_aggjkr_instances_in_hybrid_keep_their_own_contacts():
+    lmp = new_lammps()
+    lmp.commands_string(f"""
+units si
+atom_style sphere
+boundary p p p
+region box block -1e-6 1e-6 -1e-6 1e-6 -1e-6 1e-6
+create_box 2 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single 1.99e-7 0 0
+create_atoms 2 single 0 5e-7 0
+create_atoms 2 single 1.995e-7 5e-7 0
+set group all diameter 2e-7
+set group all density 1000
+comm_modify vel yes
+neighbor 2e-8 bin
+pair_style hybrid aggjkr aggjkr
+pair_coeff * * aggjkr 1 {ICE_FILE} ice NULL
+pair_coeff * * aggjkr 2 {ICE_FILE} NULL ice
+pair_coeff 1 2 none
+run 0
+""")
+    f2, f4 = force_on(lmp, 2)[0], force_on(lmp, 4)[0]
+    lmp.close()
+    assert f2 == pytest.approx(roots_force(ICE_PAIR, 1e-9 / D0), rel=1e-9)
+    assert f4 == pytest.approx(roots_force(ICE_PAIR, 0.5e-9 / D0), rel=1e-9)
+
+
+def test_special_bonds_zero_excludes_bonded_grains():
+    """A bonded pair with special_bonds lj 0 (coul 1 keeps it in the
+    neighbor list) has no contact force, as in pair granular."""
+    base = f"""
+units si
+atom_style hybrid sphere bond
+boundary p p p
+region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
+create_box 1 box bond/types 1 extra/bond/per/atom 1 extra/special/per/atom 2
+create_atoms 1 single 0 0 0
+create_atoms 1 single 1.99e-7 0 0
+set type 1 diameter 2e-7
+set type 1 density 1000
+comm_modify vel yes
+neighbor 2e-8 bin
+bond_style zero
+bond_coeff 1
+pair_style aggjkr
+pair_coeff * * {ICE_FILE} ice
+"""
+    forces = {}
+    for lj in (0.0, 1.0):
+        lmp = new_lammps()
+        lmp.commands_string(base + f"special_bonds lj {lj} 1.0 1.0 coul 1.0 1.0 1.0\n"
+                            "create_bonds single/bond 1 1 2\nrun 0\n")
+        forces[lj] = force_on(lmp, 2)[0]
+        lmp.close()
+    assert forces[0.0] == 0.0
+    assert forces[1.0] == pytest.approx(roots_force(ICE_PAIR, 1e-9 / D0), rel=1e-9)
+
+
+# ---------------------------------------------------------------- the aggregate computes
+
+AGG_BOX = f"""
+units si
+atom_style sphere
+atom_modify map array
+boundary p p f
+region box prism 0 4e-6 0 4e-6 0 4e-6 2e-6 0 0
+create_box 1 box
+fix prop all property/atom mol ghost yes
+comm_modify vel yes
+neighbor 2e-8 bin
+pair_style aggjkr
+pair_coeff * * {ICE_FILE} ice
+"""
+
+
+def test_contacts_across_a_tilted_periodic_boundary():
+    """Two one-grain aggregates whose nearest images meet across the y
+    boundary of a box tilted by xy = L/2: the image of B at y - L sits at
+    x - xy. An orthogonal minimum image would put them 2 um apart in x."""
+    lmp = new_lammps()
+    lmp.commands_string(AGG_BOX + """
+create_atoms 1 single 1.0e-6 0.1e-6 2e-6 units box
+create_atoms 1 single 3.0e-6 3.8e-6 2e-6 units box
+set atom 1 mol 1
+set atom 2 mol 2
+set group all diameter 2e-7
+set group all density 1000
+compute chunk all chunk/atom molecule
+compute cont all agg/contact chunk 1e-6
+thermo_style custom step c_cont[1] c_cont[3]
+run 0
+""")
+    v = compute_vector(lmp, "cont")
+    lmp.close()
+    # B's image: (3.0 - 2.0, 3.8 - 4.0) um = (1.0, -0.2): 0.3 um from A
+    assert v[0] == 1
+    assert v[2] == pytest.approx(2e-6 - 0.3e-6, rel=1e-9)
+
+
+def test_coordination_needs_ghost_molecule_ids():
+    raises(AGG_BOX.replace("mol ghost yes", "mol") + """
+create_atoms 1 single 1e-6 1e-6 2e-6 units box
+set group all diameter 2e-7
+set group all density 1000
+compute z all agg/coordination
+thermo_style custom step c_z[1]
+run 0
+""", "ghost yes")
