@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 // aggjkr-build: initial structures of the hierarchical-granular-pile model
-// (REFERENCE section 4) as LAMMPS data files for atom_style sphere.
+// (doc/model.rst section 4) as LAMMPS data files for atom_style sphere.
 //
 //   aggjkr-build cpe  --r-agg N [--radius R] [--phi-agg 0.5] [--seed S] --out FILE
 //   aggjkr-build rbd  --n-spheres N --r-agg N [--box 12] [--seed S] --out FILE

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
    USER-AGGJKR: centres of mass and velocities of aggregates (chunks of a
    compute chunk/atom, normally 'molecule'), with positions unwrapped by
    image flags so an aggregate spanning a periodic boundary stays whole.

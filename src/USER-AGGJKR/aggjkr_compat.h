@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
    USER-AGGJKR: the few places where LAMMPS 29Sep2021 and current LAMMPS
    differ in API. Style code calls these helpers and reads the same for
    both. Current LAMMPS is recognised by npair_bin.h (the templated

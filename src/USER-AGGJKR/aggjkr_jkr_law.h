@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
    USER-AGGJKR package for LAMMPS: JKR normal contact law of the
    hierarchical-granular-pile model (Arakawa, Furuichi & Nishiura).
 
@@ -6,7 +7,7 @@
    fix, the computes and the unit tests all call these functions, so the
    physics lives in exactly one place.
 
-   Notation (REFERENCE: JKR 1971; Wada et al. 2007; Arakawa et al. 2024):
+   Notation (doc/model.rst sections 1-2; JKR 1971, Wada et al. 2007):
      delta  compression length (2r - d for a pair, r - d_wall for a wall)
      x      a / a0, the reduced contact radius
      s      delta / delta0, the reduced compression

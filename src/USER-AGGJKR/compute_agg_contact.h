@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
    USER-AGGJKR: aggregate-aggregate contacts from centres of mass: pairs at
    d_agg <= 2 r_agg (minimum image), <Z_str>, <delta_agg>, the distribution
    of contact angles to z and the cumulative distribution of delta_agg;

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
    USER-AGGJKR: grain coordination from pair aggjkr's contact state (pairs
    in the attractive band count, unlike a geometric overlap test).
 ------------------------------------------------------------------------- */

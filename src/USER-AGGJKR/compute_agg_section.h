@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
    USER-AGGJKR: phi_sect(z), the grains' cross-section area in the plane at
    height z over L_x L_y, on n heights across the gap of fix wall/aggjkr.
 ------------------------------------------------------------------------- */

@@ -1,6 +1,7 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
    USER-AGGJKR: translational and rotational velocities of aggregates
-   relative to the affine squeeze of fix wall/aggjkr (REFERENCE section 5):
+   relative to the affine squeeze of fix wall/aggjkr (doc/model.rst section 5):
    V_tra = |v_agg - v_ref|, v_ref = (0, 0, -(z_agg - z_lo) v_wall / L_z),
    V_rot = r_agg sqrt(K_rot / (I/2)), K_rot = sum m |v_i - v_agg|^2 / 2,
    I = (2/5) M r_agg^2; RMS over aggregates; V_ch = 2 pi r_agg / tau.

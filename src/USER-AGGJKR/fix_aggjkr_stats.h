@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
    USER-AGGJKR: internal fix that keeps the running totals of pair aggjkr
    (contacts formed and broken, energy dissipated by damping and lost at
    breaks) and carries them through write_restart/read_restart.

@@ -1,4 +1,5 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
    USER-AGGJKR package for LAMMPS
 
    fix wall/aggjkr: the two walls normal to z that squeeze a sample, a fixed

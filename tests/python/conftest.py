@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """Shared helpers: LAMMPS instances through the Python module, and runs of
 the lmp binary (serial or mpirun -np 2) for comparisons."""
 import os

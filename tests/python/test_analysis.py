@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """The Python analysis package (tools/python/aggjkr): the semi-analytic
 model against the paper's statements and hand computations, the numpy JKR
 twin against the C++ header (through LAMMPS), fits, readers, plots, CLI."""

@@ -1,4 +1,5 @@
-"""The three build routes of DESIGN.md: LAMMPS with the package compiled in
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
+"""The three build routes of the README: LAMMPS with the package compiled in
 (CMake, the default build), the legacy make route ('make yes-user-aggjkr'),
 and the plugin ('plugin load')."""
 import glob

@@ -1,4 +1,5 @@
-"""The aggregate computes (REFERENCE section 5) on hand-built configurations
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
+"""The aggregate computes (doc/model.rst section 5) on hand-built configurations
 with known answers."""
 import os
 import subprocess

@@ -1,4 +1,5 @@
-"""pair_style aggjkr (REFERENCE section 2): force law, hysteresis, energy
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
+"""pair_style aggjkr (doc/model.rst section 2): force law, hysteresis, energy
 bookkeeping, restarts, MPI, agreement with LAMMPS's pair granular, bad input."""
 import os
 

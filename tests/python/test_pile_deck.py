@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """examples/pile-compression/in.pile-compression as a batch user runs it:
 resumed from its own restart file, it continues the straight run (squeeze,
 totals, counters, output rows), and bad input stops it with a message."""

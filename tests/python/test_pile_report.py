@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """pile-report and its readers (aggjkr.pile) on run directories written in
 the deck's file formats from known curves, so that every number of the
 report has an independent expected value; and on broken directories."""

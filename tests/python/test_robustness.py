@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """LAMMPS workflows around the package's styles: each works, or stops with
 an error that names the cause. Forces are checked against the numpy JKR
 law with numpy's polynomial roots (independent of the C++ closed form)."""

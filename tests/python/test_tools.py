@@ -1,5 +1,6 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """aggjkr-build: CPE aggregates, RBD packings and hierarchical piles
-(REFERENCE section 4), checked on the files the tool writes."""
+(doc/model.rst section 4), checked on the files the tool writes."""
 import filecmp
 import os
 import subprocess

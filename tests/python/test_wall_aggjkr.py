@@ -1,4 +1,5 @@
-"""fix wall/aggjkr (REFERENCE sections 1-3, 6): the JKR law at the walls,
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
+"""fix wall/aggjkr (doc/model.rst sections 1-3, 6): the JKR law at the walls,
 hysteresis, wall motion, energy balance, MPI, bad input."""
 import math
 import os

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 // Unit tests of the JKR contact law (src/USER-AGGJKR/aggjkr_jkr_law.h)
 // against the paper's Table 1 and the law's own analytic properties.
 #include "aggjkr_jkr_law.h"
@@ -9,7 +10,7 @@
 using namespace AggJKR;
 
 namespace {
-// ice, REFERENCE section 1 (SI)
+// ice, doc/model.rst section 1 (SI)
 constexpr double r = 1.0e-7, E = 7.0e9, nu = 0.25, gamma_ice = 0.1, C_D = 0.7168;
 
 Contact pair_contact() { return make_contact(reduced_radius(r, r), reduced_modulus(E, nu, E, nu), gamma_ice, C_D); }
@@ -129,7 +130,7 @@ TEST(JKRLaw, StiffnessAtEquilibrium)
 {
   const Contact c = pair_contact();
   EXPECT_NEAR(stiffness_ratio(1.0), 1.2, 1e-15);
-  EXPECT_NEAR(1.2 * c.Fc / c.delta0, 55.4, 0.1);    // N/m, REFERENCE section 2
+  EXPECT_NEAR(1.2 * c.Fc / c.delta0, 55.4, 0.1);    // N/m, doc/model.rst section 2
   const double m = 1000.0 * 4.0 / 3.0 * JKR_PI * r * r * r;
   // 2 pi sqrt(m_eff / k) with k = 6 Fc / (5 delta0) from Table 1 of the
   // paper (delta0 = 1.020 nm, Fc = 47.12 nN): 1.2214 ns; Table 1 has 4 digits

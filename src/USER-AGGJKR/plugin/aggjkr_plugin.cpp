@@ -1,4 +1,5 @@
 /* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
    USER-AGGJKR as a LAMMPS plugin: 'plugin load aggjkrplugin.so' into a
    LAMMPS of the same version built with the PLUGIN package registers every
    style of the package. Linked with -Bsymbolic so the plugin's classes

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """aggjkr: analysis of USER-AGGJKR runs (LAMMPS) and the semi-analytic model
 of Arakawa, Furuichi & Nishiura for hierarchical granular piles.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """python3 -m aggjkr COMMAND ...
 
   fit-single CSV --r-agg N          fit the section-4 law to a single-aggregate run

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """Read the LAMMPS data files written by aggjkr-build (atom_style sphere,
 Atoms: id type diameter density x y z ix iy iz; Molecules: id mol)."""
 import numpy as np

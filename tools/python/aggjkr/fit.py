@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """Fits of the model to runs; each returns values with 1-sigma uncertainties."""
 from dataclasses import dataclass
 

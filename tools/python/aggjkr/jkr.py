@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """The JKR normal contact law, a numpy twin of aggjkr_jkr_law.h.
 
 delta/delta0 = 3 x^2 - 2 x^(1/2),  F_E/Fc = 4 x^3 - 4 x^(3/2),  x = a/a0.

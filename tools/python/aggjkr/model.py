@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """The semi-analytic compression model of Arakawa, Furuichi & Nishiura
 (sections 4-5), vectorised over phi (or phi_str) and r_agg.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """What examples/pile-compression writes, read back and checked, and the
 numbers of the pile report (python3 -m aggjkr pile-report).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """The paper's figure set (Arakawa, Furuichi & Nishiura, section 3) from a
 run directory of examples/pile-compression, each measured curve beside the
 model for that r_agg; and the summary table. python3 -m aggjkr pile-report.

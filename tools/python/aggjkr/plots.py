@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """PNG plots (matplotlib, Agg backend) with labelled axes and units."""
 import matplotlib
 
