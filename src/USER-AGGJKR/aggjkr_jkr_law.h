@@ -146,6 +146,16 @@ inline double stiffness_ratio(double x)
   return (12.0 * x * x - 6.0 * sx) / (6.0 * x - 1.0 / sx);
 }
 
+/* The normal force of a contact at contact radius ratio x, compressing at
+   d(delta)/dt = rate: elastic F_E = Fc f(x) and damping F_D = C_D a0 x rate.
+   The one place the two are formed: contact_force() below and the
+   vectorised loop of pair aggjkr (which holds Fc and C_D a0 per contact). */
+inline double elastic_force(double Fc, double x) { return Fc * force_ratio(x); }
+inline double damping_force(double damping_a0, double x, double rate)
+{
+  return damping_a0 * x * rate;
+}
+
 /* Contact state for one evaluation. */
 struct ContactForce {
   double a;         // contact radius
@@ -160,8 +170,8 @@ inline ContactForce contact_force(const Contact &c, double delta, double delta_r
   ContactForce out;
   const double x = contact_radius_ratio(delta / c.delta0);
   out.a = x * c.a0;
-  out.elastic = c.Fc * force_ratio(x);
-  out.damping = c.damping * out.a * delta_rate;
+  out.elastic = elastic_force(c.Fc, x);
+  out.damping = damping_force(c.damping * c.a0, x, delta_rate);
   out.energy = c.Fc * c.delta0 * energy_ratio(x);
   return out;
 }

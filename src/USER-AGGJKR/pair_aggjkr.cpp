@@ -54,9 +54,9 @@ static void contact_forces(int n, const double *__restrict rsq, const double *__
     const double rinv = 1.0 / r;
     const double x = AggJKR::contact_radius_ratio((radsum[k] - r) * delta0_inv[k]);
     const double rate = -vdot[k] * rinv;    // d(delta)/dt
-    const double fdamp = damp_a0[k] * x * rate;
+    const double fdamp = AggJKR::damping_force(damp_a0[k], x, rate);
     xr[k] = x;
-    fpair[k] = (Fc[k] * AggJKR::force_ratio(x) + fdamp) * rinv;
+    fpair[k] = (AggJKR::elastic_force(Fc[k], x) + fdamp) * rinv;
     power[k] = fdamp * rate;
   }
 }
