@@ -223,40 +223,67 @@ def test_band_contact_counts():
     lmp.close()
 
 
-def test_mpi_matches_serial(tmp_path, cpe16):
-    data, _ = cpe16
+@pytest.fixture(scope="module")
+def pile10(tmp_path_factory):
+    out = str(tmp_path_factory.mktemp("p") / "pile10.data")
+    subprocess.run([os.path.join(BIN, "aggjkr-build"), "pile", "--n-agg", "8", "--r-agg", "10",
+                    "--box", "5", "--seed", "2", "--out", out], check=True, capture_output=True)
+    return out
+
+
+def test_mpi_matches_serial_on_a_pile(tmp_path, pile10):
+    """A small pile squeezed by 18% in 2000 steps on 1 and 2 ranks. The computes'
+    R_AGG is 1.1 r_agg, so that the RBD contacts (centres 2 r_agg apart) are
+    contacts by a margin and round-off cannot decide them; some of them are
+    made through the periodic images in x and y, and after the squeeze
+    grains of different aggregates touch."""
+    from aggjkr.datafile import DataFile
+    d = DataFile(pile10)
+    R, L = 1.1e-6, d.lengths
+    centres = np.array([d.unwrapped()[d.mol == m].mean(axis=0) for m in np.unique(d.mol)])
+    through_image = direct = 0
+    for a in range(len(centres)):
+        for b in range(a + 1, len(centres)):
+            delta = centres[b] - centres[a]
+            wrapped = delta.copy()
+            wrapped[:2] -= L[:2] * np.round(delta[:2] / L[:2])
+            if np.linalg.norm(wrapped) <= 2 * R:
+                direct += np.linalg.norm(delta) <= 2 * R
+                through_image += np.linalg.norm(delta) > 2 * R
+    assert through_image >= 1 and direct >= 1, (direct, through_image)
+
     deck = f"""
 units si
 atom_style sphere
 boundary p p f
 fix mol all property/atom mol ghost yes
-read_data {data} fix mol NULL Molecules
-change_box all x final -2e-6 2e-6 y final -2e-6 2e-6 z final -1.8e-6 1.8e-6
-displace_atoms all move 0 0 1e-7 units box
+read_data {pile10} fix mol NULL Molecules
 comm_modify vel yes
 neighbor 2e-8 bin
 pair_style aggjkr
 pair_coeff * * {ICE_FILE} ice
-fix walls all wall/aggjkr zlo -1.7e-6 zhi 1.8e-6 squeeze exp 1e-5
-velocity all create 1e6 7 dist gaussian
+fix walls all wall/aggjkr zlo 0 zhi $(zhi:%.17g) squeeze exp 2e-7
 fix nve all nve
 timestep 2e-11
 compute chunk all chunk/atom molecule
 compute z all agg/coordination
-compute vel all agg/velocity chunk walls 1.6e-6
+compute vel all agg/velocity chunk walls {R}
 compute sect all agg/section walls 20
-compute cont all agg/contact chunk 1.6e-6
-run 500
-print "VALUES $(c_z[1]:%.15e) $(c_z[2]:%.15e) $(c_vel[1]:%.15e) $(c_vel[2]:%.15e) $(c_sect[10][2]:%.15e) $(c_cont[1])"
+compute cont all agg/contact chunk {R}
+run 2000
+print "VALUES $(c_cont[1]) $(c_cont[3]:%.15e) $(c_z[1]:%.15e) $(c_z[2]:%.15e) $(c_vel[1]:%.15e) $(c_vel[2]:%.15e) $(c_sect[10][2]:%.15e)"
 """
     vals = []
     for n in (1, 2):
-        d = tmp_path / f"n{n}"
-        os.makedirs(d)
-        rc, out = run_lmp(deck, str(d), n)
+        w = tmp_path / f"n{n}"
+        os.makedirs(w)
+        rc, out = run_lmp(deck, str(w), n)
         assert rc == 0, out
-        vals.append([float(w) for w in out.split("VALUES ")[1].split()[:6]])
-    np.testing.assert_allclose(vals[0], vals[1], rtol=1e-9)
+        vals.append([float(x) for x in out.split("VALUES ")[1].split()[:7]])
+    assert vals[0][0] == direct + through_image          # the contacts found above
+    assert vals[0][2] > vals[0][3]                        # grain contacts between aggregates
+    assert vals[1][0] == vals[0][0]
+    np.testing.assert_allclose(vals[0][1:], vals[1][1:], rtol=1e-9)
 
 
 @pytest.mark.parametrize("cmds,needle", [

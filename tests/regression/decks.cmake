@@ -9,7 +9,8 @@ aggjkr_deck(two_grain_contact two_grain_contact.in)
 aggjkr_deck(two_grain_contact_np2 two_grain_contact.in NP 2)
 aggjkr_deck(wall_settle wall_settle.in)
 
-# reference run: LAMMPS 4Feb2025, 1 rank (2 ranks and 29Sep2021 agree to 1e-11)
+# reference values pasted from a run of this code (LAMMPS 4Feb2025, 1 rank):
+# change detectors, not physics; the deck also checks the start against the builder
 set(short_vars data ${deck_data}/cpe10.data Z0 9.124
   Fb_ref 7.193871165719e-08 Ft_ref 2.156062514662e-07 Z_ref 7.176)
 aggjkr_deck(single_aggregate_short single_aggregate_short.in VARS ${short_vars})
