@@ -1,0 +1,39 @@
+#!/bin/bash
+# Load balance of the pile deck at its own restart states, on 2, 4 and 8
+# ranks (oversubscribed is fine: only counts are measured).
+#   bench/pile_balance/run.sh RUNDIR RAGG [STEPS] [RANKS...]
+# RUNDIR holds pile.restart.STEP files of examples/pile-compression; RAGG is
+# r_agg in grain radii. Each restart is resumed with the deck for STEPS
+# (default 2000) steps, re-partitioned every 500 steps as the deck does
+# every balance_every steps. Prints, from LAMMPS's own counts, the grains per
+# rank at the end (Nlocal max / ave) and the largest imbalance just before a
+# re-partitioning (fix balance, f_balance[3] in totals.txt).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(cd "$here/../.." && pwd)
+run=$(cd "${1:?usage: run.sh RUNDIR RAGG [STEPS] [RANKS...]}" && pwd)
+ragg=${2:?r_agg in grain radii}
+steps=${3:-2000}
+shift 3 2>/dev/null || shift $#
+ranks=${*:-2 4 8}
+lmp=${LMP:-$top/build/bin/lmp}
+printf "%10s %8s %6s %10s %10s %12s\n" step phi ranks max/ave max_before Nlocal_ave
+for f in $(ls "$run"/pile.restart.* | sort -t. -k3 -n); do
+  step=${f##*.}
+  for n in $ranks; do
+    w=$(mktemp -d)
+    (cd "$w" && OMP_NUM_THREADS=1 stdbuf -o0 mpirun --allow-run-as-root --oversubscribe -np "$n" \
+      "$lmp" -nocite -log log.lammps -in "$top/examples/pile-compression/in.pile-compression" \
+      -var restart "$f" -var ragg "$ragg" -var steps "$steps" -var every 500 \
+      -var balance_every 500 -var snapshots 100000000 -var phi_end 0.99 \
+      -var potentials "$top/potentials" > screen.txt 2>&1) || { tail -5 "$w/screen.txt"; exit 1; }
+    awk -v step="$step" -v n="$n" -v tot="$w/totals.txt" -v cur="$w/compression.txt" '
+      /^Nlocal:/ {ave = $2; max = $4}
+      END {
+        while ((getline l < tot) > 0) if (l !~ /^#/) { split(l, a); if (a[10] > before) before = a[10] }
+        while ((getline l < cur) > 0) if (l !~ /^#/) { split(l, b); phi = b[4] }
+        printf "%10d %8.4f %6d %10.3f %10.3f %12.0f\n", step, phi, n, max / ave, before, ave
+      }' "$w/log.lammps"
+    rm -rf "$w"
+  done
+done
