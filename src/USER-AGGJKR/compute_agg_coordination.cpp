@@ -61,7 +61,7 @@ void ComputeAggCoordination::init()
                  "fix property/atom that holds them with 'ghost yes', e.g. 'fix mol all "
                  "property/atom mol ghost yes'");
   }
-  pair = dynamic_cast<PairAggJKR *>(force->pair_match("aggjkr", 1));
+  pair = dynamic_cast<PairAggJKR *>(force->pair_match("^aggjkr", 0));
   if (!pair)
     error->all(FLERR,
                "Compute agg/coordination counts the contacts of pair_style aggjkr; define it first");

@@ -182,7 +182,7 @@ void FixWallAggJKR::init()
                "changed. Give a restart file written with this fix, or drop 'resume yes' to "
                "start the squeeze anew",
                id, id);
-  pair = dynamic_cast<PairAggJKR *>(force->pair_match("aggjkr", 1));
+  pair = dynamic_cast<PairAggJKR *>(force->pair_match("^aggjkr", 0));
   if (!own_material) {
     if (!pair)
       error->all(FLERR,
@@ -320,23 +320,52 @@ Contact FixWallAggJKR::wall_contact(int itype, double radius) const
    apart), with the contact's hysteresis kept in state[i][wall]
 ------------------------------------------------------------------------- */
 
-double FixWallAggJKR::wall_force(int i, int wall, double delta, double rate, double &power)
+double FixWallAggJKR::wall_force(int i, int wall, double delta, double rate, WallSums &sums)
 {
-  power = 0.0;
   const bool was = state[i][wall] > 0.5;
   if (!was && delta < 0.0) return 0.0;
   const Contact c = wall_contact(atom->type[i], atom->radius[i]);
   if (!AggJKR::in_contact(c, was, delta)) {
     state[i][wall] = 0.0;
-    totals[3] += AggJKR::break_energy_ratio() * c.Fc * c.delta0;
+    sums.break_energy += AggJKR::break_energy_ratio() * c.Fc * c.delta0;
     return 0.0;
   }
   state[i][wall] = 1.0;
   const AggJKR::ContactForce cf = AggJKR::contact_force(c, delta, rate);
-  step_sum[2] += cf.energy;
-  step_sum[3 + wall] += 1.0;
-  power = cf.damping * rate;
+  sums.energy += cf.energy;
+  sums.contacts[wall] += 1.0;
+  sums.power += cf.damping * rate;
   return cf.elastic + cf.damping;
+}
+
+/* ----------------------------------------------------------------------
+   the walls' forces on local grains from..to-1; their sums into sums
+------------------------------------------------------------------------- */
+
+void FixWallAggJKR::wall_range(int from, int to, double ztop, double vtop, WallSums &sums)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  for (int i = from; i < to; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    // bottom: delta = r - (z - zlo), grows as the grain moves down
+    const double fb = wall_force(i, BOTTOM, radius[i] - (x[i][2] - zlo), -v[i][2], sums);
+    // top: delta = r - (ztop - z), grows as the grain rises or the wall comes down
+    const double ft = wall_force(i, TOP, radius[i] - (ztop - x[i][2]), v[i][2] - vtop, sums);
+    f[i][2] += fb - ft;
+    sums.force[BOTTOM] += fb;
+    sums.force[TOP] += ft;
+  }
+}
+
+FixWallAggJKR::WallSums FixWallAggJKR::sum_walls(double ztop, double vtop)
+{
+  WallSums sums;
+  wall_range(0, atom->nlocal, ztop, vtop, sums);
+  return sums;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -350,13 +379,6 @@ void FixWallAggJKR::post_force(int /*vflag*/)
 
 void FixWallAggJKR::apply_walls(bool step_taken)
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  const double *radius = atom->radius;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-
   const double t = elapsed();
   const double ztop = top_position(t);
   const double vtop = top_velocity(t);
@@ -366,20 +388,14 @@ void FixWallAggJKR::apply_walls(bool step_taken)
                "run earlier or lower the speed",
                update->ntimestep);
 
-  for (double &s : step_sum) s = 0.0;
-  double power_sum = 0.0, power;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    // bottom: delta = r - (z - zlo), grows as the grain moves down
-    const double fb = wall_force(i, BOTTOM, radius[i] - (x[i][2] - zlo), -v[i][2], power);
-    power_sum += power;
-    // top: delta = r - (ztop - z), grows as the grain rises or the wall comes down
-    const double ft = wall_force(i, TOP, radius[i] - (ztop - x[i][2]), v[i][2] - vtop, power);
-    power_sum += power;
-    f[i][2] += fb - ft;
-    step_sum[0] += fb;
-    step_sum[1] += ft;
-  }
+  const WallSums sums = sum_walls(ztop, vtop);
+  step_sum[0] = sums.force[BOTTOM];
+  step_sum[1] = sums.force[TOP];
+  step_sum[2] = sums.energy;
+  step_sum[3] = sums.contacts[BOTTOM];
+  step_sum[4] = sums.contacts[TOP];
+  totals[3] += sums.break_energy;
+  const double power_sum = sums.power;
 
   // running totals at each step of a run (not in the setup of one): work by
   // the walls (trapezoid in the force over each wall displacement since the

@@ -94,8 +94,27 @@ class FixWallAggJKR : public Fix {
   double global[NVECTOR];
   bool checked_start;
 
+  // one evaluation's sums over grains: forces on the walls, contact energy,
+  // contacts, damping power, energy lost at breaks
+  struct WallSums {
+    double force[2] = {0.0, 0.0}, energy = 0.0, contacts[2] = {0.0, 0.0};
+    double power = 0.0, break_energy = 0.0;
+    void add(const WallSums &o)
+    {
+      for (int w = 0; w < 2; w++) {
+        force[w] += o.force[w];
+        contacts[w] += o.contacts[w];
+      }
+      energy += o.energy;
+      power += o.power;
+      break_energy += o.break_energy;
+    }
+  };
   AggJKR::Contact wall_contact(int itype, double radius) const;
-  double wall_force(int i, int wall, double delta, double rate, double &power);
+  double wall_force(int i, int wall, double delta, double rate, WallSums &);
+  void wall_range(int from, int to, double ztop, double vtop, WallSums &);
+  // all local grains; threaded in wall/aggjkr/omp
+  virtual WallSums sum_walls(double ztop, double vtop);
   void reduce();
   void apply_walls(bool step_taken);
   void check_grains_inside();

@@ -367,11 +367,16 @@ void PairAggJKR::init_style()
 
   AggJKRCompat::request_half_history_list(neighbor, this, instance_me);
 
-  // the contact-state fix replaces its placeholder so fix order stays put
+  // the contact-state fix replaces its placeholder so fix order stays put.
+  // Never its /omp variant (trysuffix 0): FixNeighHistoryOMP (LAMMPS
+  // 4Feb2025) drops, at each neighbor-list build, the state of pairs that
+  // no longer overlap (it ignores beyond_contact), i.e. every contact in
+  // the attractive band between delta_c and 0. The plain fix runs outside
+  // the threaded force loop, so aggjkr/omp can use it as it is.
   if (fix_history == nullptr) {
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
         id_history + DUMMY_SUFFIX, id_history + " all NEIGH_HISTORY " +
-        std::to_string(HISTORY_VALUES), 1));
+        std::to_string(HISTORY_VALUES), 0));
     fix_history->pair = this;
     fix_dummy = nullptr;
   } else {
@@ -509,7 +514,22 @@ void PairAggJKR::check_timestep()
 void PairAggJKR::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  // fix adapt may grow grains past the radius the neighbor cutoff was built for
+  if (adapting) check_radii_within_cutoff();
+  Tally tally;
+  contact_loop(0, list->inum, atom->f, *batch, eflag, tally, nullptr);
+  finish_step(tally);
+}
 
+/* ----------------------------------------------------------------------
+   the contacts of neighbor-list entries iifrom..iito-1: forces into f,
+   the step's counts into tally; thr is the thread's data for the /omp
+   style (nullptr here)
+------------------------------------------------------------------------- */
+
+void PairAggJKR::contact_loop(int iifrom, int iito, double **f, ContactBatch &b, int eflag,
+                              Tally &tally, void *thr)
+{
   double **x = atom->x;
   double **v = atom->v;
   const double *radius = atom->radius;
@@ -517,24 +537,18 @@ void PairAggJKR::compute(int eflag, int vflag)
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
 
-  const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
   int **firsttouch = fix_history->firstflag;
 
-  // fix adapt may grow grains past the radius the neighbor cutoff was built for
-  if (adapting) check_radii_within_cutoff();
-
   const double ebreak = AggJKR::break_energy_ratio();
   const double *special_lj = force->special_lj;
-  Tally tally;
-  ContactBatch &b = *batch;
   b.n = 0;
 
   // pass 1 (branchy, scalar): contact state and geometry; contacts that
   // exist go to the batch, which is evaluated in vectorised chunks
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
@@ -592,13 +606,20 @@ void PairAggJKR::compute(int eflag, int vflag)
       b.Fc[k] = c.Fc;
       b.damp_a0[k] = c.damping * c.a0;
       b.energy_scale[k] = c.Fc * c.delta0;
-      if (b.n == ContactBatch::SIZE) evaluate_batch(eflag, tally);
+      if (b.n == ContactBatch::SIZE) evaluate_batch(b, f, eflag, tally, thr);
     }
   }
-  evaluate_batch(eflag, tally);
+  evaluate_batch(b, f, eflag, tally, thr);
+}
 
-  // running totals; the damping power enters its time integral at each
-  // step of a run, not when the setup of a run evaluates the forces
+/* ----------------------------------------------------------------------
+   the step's counts into the running totals and the global vector; the
+   damping power enters its time integral at each step of a run, not when
+   the setup of a run evaluates the forces
+------------------------------------------------------------------------- */
+
+void PairAggJKR::finish_step(const Tally &tally)
+{
   double *totals = fix_stats->totals;
   totals[FixAggJKRStats::FORMED] += tally.formed;
   totals[FixAggJKRStats::BROKEN] += tally.broken;
@@ -609,24 +630,20 @@ void PairAggJKR::compute(int eflag, int vflag)
   pvector[BROKEN] = totals[FixAggJKRStats::BROKEN];
   pvector[DAMPING_ENERGY] = totals[FixAggJKRStats::DAMPING_ENERGY];
   pvector[BREAK_ENERGY] = totals[FixAggJKRStats::BREAK_ENERGY];
-
-  if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ----------------------------------------------------------------------
    pass 2 (vectorised): contact radii of the batch; pass 3: forces
 ------------------------------------------------------------------------- */
 
-void PairAggJKR::evaluate_batch(int eflag, Tally &tally)
+void PairAggJKR::evaluate_batch(ContactBatch &b, double **f, int eflag, Tally &tally, void *thr)
 {
-  ContactBatch &b = *batch;
   const int n = b.n;
   if (n == 0) return;
   contact_forces(n, b.rsq, b.radsum, b.vdot, b.delta0_inv, b.Fc, b.damp_a0, b.xr, b.fpair,
                  b.power);
 
   // pass 3: scatter the forces, tally
-  double **f = atom->f;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   for (int k = 0; k < n; k++) {
@@ -647,8 +664,8 @@ void PairAggJKR::evaluate_batch(int eflag, Tally &tally)
   if (evflag) {
     for (int k = 0; k < n; k++) {
       const double evdwl = eflag ? b.energy_scale[k] * AggJKR::energy_ratio(b.xr[k]) : 0.0;
-      ev_tally(b.i[k], b.j[k], nlocal, newton_pair, evdwl, 0.0, b.fpair[k], b.dx[k], b.dy[k],
-               b.dz[k]);
+      tally_pair(b.i[k], b.j[k], nlocal, newton_pair, evdwl, b.fpair[k], b.dx[k], b.dy[k],
+                 b.dz[k], thr);
     }
   }
   b.n = 0;

@@ -77,9 +77,28 @@ class PairAggJKR : public Pair {
   };
   struct Tally {
     double contacts = 0.0, formed = 0.0, broken = 0.0, power = 0.0, break_energy = 0.0;
+    void add(const Tally &o)
+    {
+      contacts += o.contacts;
+      formed += o.formed;
+      broken += o.broken;
+      power += o.power;
+      break_energy += o.break_energy;
+    }
   };
   ContactBatch *batch;
-  void evaluate_batch(int, Tally &);
+  // the force loop over neighbor-list entries [iifrom, iito), shared with
+  // the /omp style (one batch, force array and tally per thread)
+  void contact_loop(int iifrom, int iito, double **f, ContactBatch &, int eflag, Tally &,
+                    void *thr);
+  void evaluate_batch(ContactBatch &, double **f, int eflag, Tally &, void *thr);
+  void finish_step(const Tally &);
+  // energy and virial of one contact: ev_tally here, per thread in /omp
+  virtual void tally_pair(int i, int j, int nlocal, int newton_pair, double evdwl, double fpair,
+                          double dx, double dy, double dz, void * /*thr*/)
+  {
+    ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, dx, dy, dz);
+  }
 
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;

@@ -1,0 +1,79 @@
+/* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
+   USER-AGGJKR package for LAMMPS
+
+   pair_style aggjkr/omp
+------------------------------------------------------------------------- */
+
+#include "pair_aggjkr_omp.h"
+
+#ifdef AGGJKR_HAVE_OPENMP_PACKAGE
+
+#include "atom.h"
+#include "comm.h"
+#include "neigh_list.h"
+#include "suffix.h"
+
+#include "omp_compat.h"
+
+using namespace LAMMPS_NS;
+
+PairAggJKROMP::PairAggJKROMP(LAMMPS *lmp) : PairAggJKR(lmp), ThrOMP(lmp, THR_PAIR)
+{
+  suffix_flag |= Suffix::OMP;
+  respa_enable = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairAggJKROMP::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  if (adapting) check_radii_within_cutoff();
+
+  const int nall = atom->nlocal + atom->nghost;
+  const int nthreads = comm->nthreads;
+  const int inum = list->inum;
+  if ((int) thread_batch.size() < nthreads) thread_batch.resize(nthreads);
+  thread_tally.assign(nthreads, Tally());
+
+#if defined(_OPENMP)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag)
+#endif
+  {
+    int ifrom, ito, tid;
+    loop_setup_thr(ifrom, ito, tid, inum, nthreads);
+    ThrData *thr = fix->get_thr(tid);
+    thr->timer(Timer::START);
+    ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
+    contact_loop(ifrom, ito, thr->get_f(), thread_batch[tid], eflag, thread_tally[tid], thr);
+    thr->timer(Timer::PAIR);
+    reduce_thr(this, eflag, vflag, thr);
+  }
+
+  // counts summed in thread order, so that they do not depend on timing
+  Tally tally;
+  for (const Tally &t : thread_tally) tally.add(t);
+  finish_step(tally);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairAggJKROMP::tally_pair(int i, int j, int nlocal, int newton_pair, double evdwl,
+                               double fpair, double dx, double dy, double dz, void *thr)
+{
+  ev_tally_thr(this, i, j, nlocal, newton_pair, evdwl, 0.0, fpair, dx, dy, dz,
+               static_cast<ThrData *>(thr));
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairAggJKROMP::memory_usage()
+{
+  double bytes = memory_usage_thr();
+  bytes += PairAggJKR::memory_usage();
+  bytes += (double) thread_batch.size() * sizeof(ContactBatch);
+  return bytes;
+}
+
+#endif

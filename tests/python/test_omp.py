@@ -1,0 +1,90 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
+"""pair aggjkr/omp and fix wall/aggjkr/omp (-sf omp) against the plain
+styles, on 1 and 2 ranks: the contact set and the counters exactly, forces
+and positions to the round-off of the summation order."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+from conftest import BIN, ICE_FILE, LMP, MPIRUN, read_state
+
+
+@pytest.fixture(scope="module")
+def pile(tmp_path_factory):
+    out = str(tmp_path_factory.mktemp("p") / "pile10.data")
+    subprocess.run([os.path.join(BIN, "aggjkr-build"), "pile", "--n-agg", "8", "--r-agg", "10",
+                    "--box", "5", "--seed", "2", "--out", out], check=True, capture_output=True)
+    return out
+
+
+DECK = """
+units si
+atom_style sphere
+atom_modify map array
+boundary p p f
+fix mol all property/atom mol ghost yes
+read_data {data} fix mol NULL Molecules
+comm_modify vel yes
+neighbor 2e-8 bin
+neigh_modify delay 0 every 1 check yes
+pair_style aggjkr
+pair_coeff * * {ice} ice
+fix walls all wall/aggjkr zlo 0 zhi $(zhi:%.17g) squeeze exp 2e-7
+fix nve all nve
+timestep 2e-11
+compute jkr all pair aggjkr
+run 0
+write_dump all custom start.dump id fx fy fz modify format float %.17g
+run {steps}
+write_dump all custom end.dump id x y z fx fy fz modify format float %.17g
+print "COUNTS $(c_jkr[1]) $(c_jkr[2]) $(c_jkr[3]) $(f_walls[14]) $(f_walls[15])"
+print "WALLS $(f_walls[1]:%.17g) $(f_walls[2]:%.17g) $(c_jkr[4]:%.17g)"
+"""
+
+
+def run(workdir, pile, ranks, threads, steps=1500):
+    os.makedirs(workdir, exist_ok=True)
+    deck = os.path.join(workdir, "in.deck")
+    with open(deck, "w") as f:
+        f.write(DECK.format(data=pile, ice=ICE_FILE, steps=steps))
+    cmd = ["stdbuf", "-o0", LMP, "-nocite", "-in", deck, "-log", "log.lammps"]
+    if threads:
+        cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
+    if ranks > 1:
+        cmd = [MPIRUN, "-np", str(ranks), "--allow-run-as-root", "--oversubscribe"] + cmd
+    res = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True,
+                         env=dict(os.environ, OMP_NUM_THREADS="1"))
+    assert res.returncode == 0, res.stdout + res.stderr
+    out = res.stdout
+    counts = [float(w) for w in out.split("COUNTS ")[1].split()[:5]]
+    walls = [float(w) for w in out.split("WALLS ")[1].split()[:3]]
+    log = open(os.path.join(workdir, "log.lammps")).read()
+    return dict(counts=counts, walls=np.array(walls), log=log,
+                start=read_state(os.path.join(workdir, "start.dump")),
+                end=read_state(os.path.join(workdir, "end.dump")))
+
+
+@pytest.mark.parametrize("ranks", [1, 2])
+def test_threads_match_plain_styles(tmp_path, pile, ranks):
+    plain = run(str(tmp_path / "plain"), pile, ranks, 0)
+    omp = run(str(tmp_path / "omp"), pile, ranks, 2)
+    # the threaded styles were the ones used
+    assert "pair aggjkr/omp, perpetual" in omp["log"]
+    assert "x 2 OpenMP threads" in omp["log"]
+    # the squeeze made and broke contacts, and grains touch the top wall
+    assert plain["counts"][2] > 0 and plain["counts"][4] > 0
+    # contacts now, formed, broken, at the walls: exactly
+    assert omp["counts"] == plain["counts"]
+    # forces at the start: summed in another order, so to round-off
+    fs, fo = plain["start"][:, 1:4], omp["start"][:, 1:4]
+    scale = np.abs(fs).max()
+    assert np.abs(fo - fs).max() <= 1e-12 * scale
+    # after 1500 steps: positions to a small multiple of round-off, forces,
+    # wall forces and the damping total to 1e-8 of their size
+    xs, xo = plain["end"][:, 1:4], omp["end"][:, 1:4]
+    assert np.abs(xo - xs).max() <= 1e-13 * 1e-7 * 1e3
+    fs, fo = plain["end"][:, 4:7], omp["end"][:, 4:7]
+    assert np.abs(fo - fs).max() <= 1e-8 * np.abs(fs).max()
+    np.testing.assert_allclose(omp["walls"], plain["walls"], rtol=1e-8)
