@@ -1,29 +1,53 @@
 #!/bin/bash
-# Parallel efficiency of the pile deck on this machine: one fixed
-# compression segment from a restart file, on 1 rank, 2 ranks, and 1 rank
-# again (to see drift), each STEPS steps.
-#   bench/pile_scaling/run.sh RESTART RAGG [STEPS]
-# Efficiency = T(1) / (2 T(2)) with T(1) the mean of the two 1-rank runs.
+# Speed of the pile deck on this machine over one fixed compression
+# segment, for several layouts ranks x threads, in one run.
+#   bench/pile_scaling/run.sh (--restart FILE | --data FILE) RAGG [STEPS] [LAYOUTS]
+# LAYOUTS (default "1x1 2x1 1x2 1x1"): ranks x OpenMP threads; a layout with
+# threads runs with -sf omp. The 1x1 layout runs first and last, to see drift.
+# Prints the loop time of each, core-us per atom-step, and the speed-up and
+# efficiency of each layout against the mean of the 1x1 runs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
-restart=$(readlink -f "${1:?usage: run.sh RESTART RAGG [STEPS]}")
-ragg=${2:?r_agg in grain radii}
-steps=${3:-5000}
+mode=${1:?usage: run.sh (--restart FILE | --data FILE) RAGG [STEPS] [LAYOUTS]}
+file=$(readlink -f "${2:?file}")
+ragg=${3:?r_agg in grain radii}
+steps=${4:-5000}
+layouts=${5:-"1x1 2x1 1x2 1x1"}
 lmp=${LMP:-$top/build/bin/lmp}
-declare -a t
-for n in 1 2 1; do
+case "$mode" in
+  --restart) source_var=(-var restart "$file") ;;
+  --data) source_var=(-var data "$file") ;;
+  *) echo "first argument: --restart or --data" >&2; exit 2 ;;
+esac
+results=$(mktemp)
+for layout in $layouts; do
+  np=${layout%x*}; nt=${layout#*x}
+  sf=()
+  [ "$nt" -gt 1 ] && sf=(-sf omp -pk omp "$nt")
   w=$(mktemp -d)
-  (cd "$w" && OMP_NUM_THREADS=1 stdbuf -o0 mpirun --allow-run-as-root -np "$n" "$lmp" -nocite \
-    -log log.lammps -in "$top/examples/pile-compression/in.pile-compression" -var restart "$restart" \
+  (cd "$w" && OMP_NUM_THREADS=$nt stdbuf -o0 mpirun --allow-run-as-root --oversubscribe -np "$np" \
+    --bind-to none "$lmp" -nocite -log log.lammps "${sf[@]}" \
+    -in "$top/examples/pile-compression/in.pile-compression" "${source_var[@]}" \
     -var ragg "$ragg" -var steps "$steps" -var every 1000 -var snapshots 100000000 \
-    -var phi_end 0.99 -var potentials "$top/potentials" > screen.txt 2>&1) || { tail -5 "$w/screen.txt"; exit 1; }
-  # the second 'Loop time' line is the main run (the first is the resumed run's 1-step run)
-  lt=$(sed -n 's/^Loop time of \([0-9.e+-]*\) on.*/\1/p' "$w/log.lammps" | tail -1)
-  atoms=$(sed -n 's/^Loop time of .* steps with \([0-9]*\) atoms/\1/p' "$w/log.lammps" | tail -1)
-  echo "ranks=$n loop_time=$lt s for $steps steps of $atoms grains ($(awk -v t="$lt" -v n="$n" -v s="$steps" -v a="$atoms" 'BEGIN {printf "%.4f", t * n / (s * a) * 1e6}') core-us per atom-step)"
-  t+=("$lt")
+    -var phi_end 0.99 -var potentials "$top/potentials" > screen.txt 2>&1) ||
+    { tail -5 "$w/screen.txt"; exit 1; }
+  # the last 'Loop time' line is the main run
+  line=$(grep "^Loop time of" "$w/log.lammps" | tail -1)
+  lt=$(sed -n 's/^Loop time of \([0-9.e+-]*\) on.*/\1/p' <<<"$line")
+  atoms=$(sed -n 's/.* steps with \([0-9]*\) atoms/\1/p' <<<"$line")
+  echo "$layout $lt $atoms" >> "$results"
   rm -rf "$w"
 done
-awk -v a="${t[0]}" -v b="${t[1]}" -v c="${t[2]}" 'BEGIN {
-  t1 = (a + c) / 2; printf "speed-up %.3f, parallel efficiency %.1f%% (T1 = %.2f s, mean of %.2f and %.2f; T2 = %.2f s)\n", t1 / b, 100 * t1 / (2 * b), t1, a, c, b }'
+awk -v steps="$steps" '
+  {layout[NR] = $1; t[NR] = $2; atoms = $3; if ($1 == "1x1") {t1 += $2; n1++}}
+  END {
+    t1 /= n1
+    printf "%d steps of %d grains; reference 1x1: %.2f s (mean of %d)\n", steps, atoms, t1, n1
+    printf "%8s %10s %12s %9s %11s\n", "layout", "loop (s)", "core-us/a-s", "speed-up", "efficiency"
+    for (k = 1; k <= NR; k++) {
+      split(layout[k], p, "x"); cores = p[1] * p[2]
+      printf "%8s %10.2f %12.4f %9.3f %10.1f%%\n", layout[k], t[k], t[k] * cores / (steps * atoms) * 1e6, t1 / t[k], 100 * t1 / (cores * t[k])
+    }
+  }' "$results"
+rm -f "$results"
