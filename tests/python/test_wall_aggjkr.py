@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from aggjkr import jkr
-from conftest import (BIN, ICE_FILE, ICE_WALL, R_GRAIN, new_lammps, read_state, roots_force,
-                      run_lmp)
+from conftest import (BIN, ICE_FILE, ICE_WALL, R_GRAIN, grain_box, new_lammps, read_state,
+                      roots_force, run_lmp)
 
 D0, FC = ICE_WALL.delta0, ICE_WALL.Fc
 
@@ -19,19 +19,7 @@ def reference_force(s):
     return roots_force(ICE_WALL, s)
 
 
-ONE_GRAIN = """
-units si
-atom_style sphere
-atom_modify map array
-boundary p p f
-region box block -5e-7 5e-7 -5e-7 5e-7 0 1e-6
-create_box 1 box
-create_atoms 1 single 0 0 5e-7
-set type 1 diameter 2e-7
-set type 1 density 1000
-comm_modify vel yes
-timestep 1e-11
-neighbor 2e-8 bin
+ONE_GRAIN = grain_box("p p f", (0, 1e-6), ((0, 0, 5e-7),)) + """
 pair_style aggjkr
 pair_coeff * * {ice} ice
 fix walls all wall/aggjkr zlo 0 zhi 9e-7 {squeeze}
@@ -209,18 +197,7 @@ def test_mpi_matches_serial(tmp_path, aggregate):
     assert np.abs(a[:, 1:4] - b[:, 1:4]).max() < 1e-12 * np.abs(a[:, 1:4]).max()
 
 
-BAD = """
-units si
-atom_style sphere
-boundary p p {zb}
-region box block -5e-7 5e-7 -5e-7 5e-7 0 1e-6
-create_box 1 box
-create_atoms 1 single 0 0 {z}
-set type 1 diameter 2e-7
-set type 1 density 1000
-comm_modify vel yes
-timestep 1e-11
-neighbor 2e-8 bin
+BAD = grain_box("p p {zb}", (0, 1e-6), ((0, 0, "{z}"),)) + """
 pair_style aggjkr
 pair_coeff {coeff}
 fix walls all wall/aggjkr {args}
