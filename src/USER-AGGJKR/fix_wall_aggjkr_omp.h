@@ -10,11 +10,7 @@
    OPENMP package is present.
 ------------------------------------------------------------------------- */
 
-#if defined(__has_include)
-#if __has_include("thr_omp.h")
-#define AGGJKR_HAVE_OPENMP_PACKAGE
-#endif
-#endif
+#include "aggjkr_omp_available.h"
 
 #ifdef AGGJKR_HAVE_OPENMP_PACKAGE
 

@@ -10,11 +10,7 @@
    pair aggjkr. Built only when the OPENMP package is present.
 ------------------------------------------------------------------------- */
 
-#if defined(__has_include)
-#if __has_include("thr_omp.h")
-#define AGGJKR_HAVE_OPENMP_PACKAGE
-#endif
-#endif
+#include "aggjkr_omp_available.h"
 
 #ifdef AGGJKR_HAVE_OPENMP_PACKAGE
 

@@ -117,3 +117,14 @@ LAMMPS_DATE = int(os.environ.get("AGGJKR_LAMMPS_DATE", "20250204"))
 def needs_lammps(date, what):
     """Skip a test on LAMMPS versions older than date (YYYYMMDD)."""
     return pytest.mark.skipif(LAMMPS_DATE < date, reason=f"{what} needs LAMMPS {date} or newer")
+
+
+@pytest.fixture(scope="module")
+def pile10(tmp_path_factory):
+    """A small hierarchical pile: 8 aggregates of r_agg = 10 r (4000 grains)
+    in a box of 5 r_agg, RBD-packed, its top aggregate touching the top of
+    the box."""
+    out = str(tmp_path_factory.mktemp("pile") / "pile10.data")
+    subprocess.run([os.path.join(BIN, "aggjkr-build"), "pile", "--n-agg", "8", "--r-agg", "10",
+                    "--box", "5", "--seed", "2", "--out", out], check=True, capture_output=True)
+    return out

@@ -223,14 +223,6 @@ def test_band_contact_counts():
     lmp.close()
 
 
-@pytest.fixture(scope="module")
-def pile10(tmp_path_factory):
-    out = str(tmp_path_factory.mktemp("p") / "pile10.data")
-    subprocess.run([os.path.join(BIN, "aggjkr-build"), "pile", "--n-agg", "8", "--r-agg", "10",
-                    "--box", "5", "--seed", "2", "--out", out], check=True, capture_output=True)
-    return out
-
-
 def test_mpi_matches_serial_on_a_pile(tmp_path, pile10):
     """A small pile squeezed by 18% in 2000 steps on 1 and 2 ranks. The computes'
     R_AGG is 1.1 r_agg, so that the RBD contacts (centres 2 r_agg apart) are

@@ -11,14 +11,6 @@ import pytest
 from conftest import BIN, ICE_FILE, LMP, MPIRUN, read_state
 
 
-@pytest.fixture(scope="module")
-def pile(tmp_path_factory):
-    out = str(tmp_path_factory.mktemp("p") / "pile10.data")
-    subprocess.run([os.path.join(BIN, "aggjkr-build"), "pile", "--n-agg", "8", "--r-agg", "10",
-                    "--box", "5", "--seed", "2", "--out", out], check=True, capture_output=True)
-    return out
-
-
 DECK = """
 units si
 atom_style sphere
@@ -44,11 +36,11 @@ print "WALLS $(f_walls[1]:%.17g) $(f_walls[2]:%.17g) $(c_jkr[4]:%.17g)"
 """
 
 
-def run(workdir, pile, ranks, threads, steps=1500):
+def run(workdir, pile10, ranks, threads, steps=1500):
     os.makedirs(workdir, exist_ok=True)
     deck = os.path.join(workdir, "in.deck")
     with open(deck, "w") as f:
-        f.write(DECK.format(data=pile, ice=ICE_FILE, steps=steps))
+        f.write(DECK.format(data=pile10, ice=ICE_FILE, steps=steps))
     cmd = ["stdbuf", "-o0", LMP, "-nocite", "-in", deck, "-log", "log.lammps"]
     if threads:
         cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
@@ -67,9 +59,9 @@ def run(workdir, pile, ranks, threads, steps=1500):
 
 
 @pytest.mark.parametrize("ranks", [1, 2])
-def test_threads_match_plain_styles(tmp_path, pile, ranks):
-    plain = run(str(tmp_path / "plain"), pile, ranks, 0)
-    omp = run(str(tmp_path / "omp"), pile, ranks, 2)
+def test_threads_match_plain_styles(tmp_path, pile10, ranks):
+    plain = run(str(tmp_path / "plain"), pile10, ranks, 0)
+    omp = run(str(tmp_path / "omp"), pile10, ranks, 2)
     # the threaded styles were the ones used
     assert "pair aggjkr/omp, perpetual" in omp["log"]
     assert "x 2 OpenMP threads" in omp["log"]

@@ -19,15 +19,6 @@ VARS = dict(ragg=10, tau=1e-6, every=100, snapshots=300, balance_every=100,
 OUTPUTS = ("compression.txt", "totals.txt", "angles.txt", "section.txt")
 
 
-@pytest.fixture(scope="module")
-def pile(tmp_path_factory):
-    d = tmp_path_factory.mktemp("pile")
-    path = str(d / "pile10.data")
-    subprocess.run([os.path.join(BIN, "aggjkr-build"), "pile", "--n-agg", "8", "--r-agg", "10",
-                    "--box", "5", "--seed", "2", "--out", path], check=True, capture_output=True)
-    return path
-
-
 def run_deck(workdir, np_ranks=2, **extra):
     v = dict(VARS, **extra)
     cmd = ["stdbuf", "-o0", LMP, "-nocite", "-in", DECK, "-log", "log.lammps"]
@@ -59,15 +50,15 @@ def restart_state(path):
     return x, v
 
 
-def test_resume_continues_the_straight_run(pile, tmp_path):
+def test_resume_continues_the_straight_run(pile10, tmp_path):
     straight, split = tmp_path / "straight", tmp_path / "split"
     straight.mkdir()
     split.mkdir()
-    rc, out = run_deck(straight, data=pile, steps=600)
+    rc, out = run_deck(straight, data=pile10, steps=600)
     assert rc == 0, out
-    rc, out = run_deck(split, data=pile, steps=300)
+    rc, out = run_deck(split, data=pile10, steps=300)
     assert rc == 0, out
-    rc, out = run_deck(split, data=pile, steps=300, restart="pile.restart.300")
+    rc, out = run_deck(split, data=pile10, steps=300, restart="pile.restart.300")
     assert rc == 0, out
 
     # the top wall did work and grain contacts formed and broke: the
@@ -96,14 +87,14 @@ def test_resume_continues_the_straight_run(pile, tmp_path):
     assert np.abs(va - vb).max() < 1e-9 * np.abs(va).max()
 
 
-def test_restart_of_another_deck_is_refused(pile, tmp_path):
+def test_restart_of_another_deck_is_refused(pile10, tmp_path):
     lmp = new_lammps()
     lmp.commands_string(f"""
 units si
 atom_style sphere
 boundary p p f
 fix mol all property/atom mol ghost yes
-read_data {pile} fix mol NULL Molecules
+read_data {pile10} fix mol NULL Molecules
 write_restart {tmp_path / 'other.restart'}
 """)
     lmp.close()
@@ -112,8 +103,8 @@ write_restart {tmp_path / 'other.restart'}
     assert "resume yes" in out and "pile_walls" in out and "another deck" in out
 
 
-def test_data_without_molecules_is_refused(pile, tmp_path):
-    with open(pile) as f:
+def test_data_without_molecules_is_refused(pile10, tmp_path):
+    with open(pile10) as f:
         text = f.read()
     bare = tmp_path / "bare.data"
     bare.write_text(text[:text.index("Molecules")])
@@ -122,8 +113,8 @@ def test_data_without_molecules_is_refused(pile, tmp_path):
     assert "belong to no aggregate" in out and "Molecules" in out
 
 
-def test_phi_end_below_the_start_is_refused(pile, tmp_path):
-    rc, out = run_deck(tmp_path, np_ranks=1, data=pile, phi_end=0.05, steps=10)
+def test_phi_end_below_the_start_is_refused(pile10, tmp_path):
+    rc, out = run_deck(tmp_path, np_ranks=1, data=pile10, phi_end=0.05, steps=10)
     assert rc != 0
     assert "ERROR: phi_end = 0.05 is not above phi" in out
     assert not os.path.exists(tmp_path / "compression.txt")

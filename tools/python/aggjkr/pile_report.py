@@ -43,12 +43,7 @@ def fig_pressure(run, r_agg, p, path):
     phi = c["phi"]
     fig, ax = plt.subplots(figsize=(6, 4.2))
     grid = np.linspace(p.phi_min * p.phi_agg * 1.001, max(0.9, phi.max()), 800)
-    s = grid / p.phi_agg
-    ax.plot(grid, model.P_S1(s, r_agg, p), "C0:", label="stage 1")
-    ax.plot(grid, model.P_S2(s, r_agg, p), "C2:", label="stage 2")
-    ax.plot(grid, model.P_S3(grid, r_agg, p), "C7:", label="stage 3")
-    P, _ = model.pressure(grid, r_agg, p)
-    ax.plot(grid, P, "k-", lw=1.4, label="semi-analytic model")
+    P = plots.model_curves(ax, grid, r_agg, p)
     ax.plot(phi, c["P_top"], "C3.", ms=2, label=r"$P_{\rm top}$")
     ax.plot(phi, c["P_bottom"], "C1.", ms=2, label=r"$P_{\rm bottom}$")
     # P_dyn = 1/2 rho phi v_wall^2 with the speed the wall actually had:

@@ -74,6 +74,19 @@ def force_displacement(out, delta_wall, F_top, F_bottom=None, Z_agg=None, fit=No
     return finish(fig, out)
 
 
+def model_curves(ax, phi, r_agg, params=None):
+    """The three stage formulas and the combined model against phi on ax;
+    returns the combined model's P."""
+    p = params or model.DEFAULT
+    s = np.asarray(phi) / p.phi_agg
+    ax.plot(phi, model.P_S1(s, r_agg, p), "C0:", label="stage 1")
+    ax.plot(phi, model.P_S2(s, r_agg, p), "C2:", label="stage 2")
+    ax.plot(phi, model.P_S3(phi, r_agg, p), "C7:", label="stage 3")
+    P, _ = model.pressure(phi, r_agg, p)
+    ax.plot(phi, P, "k-", lw=1.5, label="semi-analytic model")
+    return P
+
+
 def compression_curve(out, r_agg, phi=None, P_top=None, P_bottom=None, v_wall=None,
                       tau=None, solid_height=None, params=None, title=None):
     """P against phi: data (if given), the three stage formulas and the combined
@@ -84,12 +97,7 @@ def compression_curve(out, r_agg, phi=None, P_top=None, P_bottom=None, v_wall=No
     p = params or model.DEFAULT
     fig, ax = plt.subplots(figsize=(6, 4))
     grid = np.linspace(p.phi_min * p.phi_agg * 1.001, 0.9, 800)
-    s = grid / p.phi_agg
-    ax.plot(grid, model.P_S1(s, r_agg, p), "C0:", label="stage 1")
-    ax.plot(grid, model.P_S2(s, r_agg, p), "C2:", label="stage 2")
-    ax.plot(grid, model.P_S3(grid, r_agg, p), "C7:", label="stage 3")
-    P, _ = model.pressure(grid, r_agg, p)
-    ax.plot(grid, P, "k-", lw=1.5, label="semi-analytic model")
+    P = model_curves(ax, grid, r_agg, p)
     if phi is not None:
         _nonempty("compression_curve", phi, P_top)
         ax.plot(phi, P_top, "C3.", ms=2, label=r"$P_{\rm top}$")
