@@ -8,7 +8,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import BIN, ICE_FILE, LMP, MPIRUN, read_state
+from conftest import ICE_FILE, LMP, MPIRUN, read_state
 
 
 DECK = """

@@ -6,10 +6,9 @@ import os
 import subprocess
 
 import numpy as np
-import pytest
 
 from aggjkr import readers
-from conftest import BIN, LMP, MPIRUN, POTENTIALS, ROOT, new_lammps
+from conftest import LMP, MPIRUN, POTENTIALS, ROOT, new_lammps
 
 DECK = os.path.join(ROOT, "examples", "pile-compression", "in.pile-compression")
 # a small pile whose top aggregate touches the top wall at once; tau is

@@ -97,7 +97,7 @@ def compression_curve(out, r_agg, phi=None, P_top=None, P_bottom=None, v_wall=No
     p = params or model.DEFAULT
     fig, ax = plt.subplots(figsize=(6, 4))
     grid = np.linspace(p.phi_min * p.phi_agg * 1.001, 0.9, 800)
-    P = model_curves(ax, grid, r_agg, p)
+    model_curves(ax, grid, r_agg, p)
     if phi is not None:
         _nonempty("compression_curve", phi, P_top)
         ax.plot(phi, P_top, "C3.", ms=2, label=r"$P_{\rm top}$")
