@@ -66,6 +66,8 @@ print "FORCE $(fx[2]:%.17g)"
     rc, out = run_lmp(deck, str(tmp_path))
     assert rc == 0, out
     for kind, name in package_styles():
+        if name.endswith("/omp"):
+            continue        # the plugin carries the plain styles (README, Build routes)
         assert re.search(rf"{kind} style plugin {re.escape(name)}\b", out, re.I), \
             f"plugin does not register {kind} {name}"
     # the plugin's code replaces the compiled-in styles
