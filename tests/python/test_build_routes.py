@@ -10,7 +10,7 @@ import subprocess
 
 import pytest
 
-from conftest import LMP, ROOT, run_lmp
+from conftest import LMP, ROOT, needs_lammps, run_lmp
 
 PKG = os.path.join(ROOT, "src", "USER-AGGJKR")
 PRISTINE = os.environ.get("AGGJKR_LAMMPS_PRISTINE", "")
@@ -124,6 +124,57 @@ def test_make_route(lammps_copy):
     res = run("no-user-aggjkr")
     assert res.returncode == 0
     assert not os.path.exists(os.path.join(src, "pair_aggjkr.cpp"))
+
+
+@needs_lammps(20230802, "the make-route build (run on the default LAMMPS only, for CI time)")
+def test_make_route_builds_and_runs(lammps_copy, tmp_path):
+    """The legacy make build, as the README gives it: 'make yes-granular
+    yes-user-aggjkr', then 'make mpi' with -fno-math-errno added to CCFLAGS.
+    It links, its lmp lists the package, the package's files are compiled
+    with the flag, and it gives the CMake build's force."""
+    src = os.path.join(lammps_copy, "src")
+    for target in ("yes-granular", "yes-user-aggjkr"):
+        res = subprocess.run(["make", target], cwd=src, capture_output=True, text=True)
+        assert res.returncode == 0, res.stdout + res.stderr
+    # ccache, with paths relative to the copy, makes a second build cheap
+    cc = "ccache mpicxx" if shutil.which("ccache") else "mpicxx"
+    env = dict(os.environ, CCACHE_BASEDIR=lammps_copy, CCACHE_NOHASHDIR="true")
+    res = subprocess.run(["make", f"-j{os.cpu_count()}", "mpi", f"CC={cc}", "LINK=mpicxx",
+                          "CCFLAGS=-g -O3 -fno-math-errno"], cwd=src, capture_output=True,
+                         text=True, env=env)
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
+    compiles = [l for l in res.stdout.splitlines() if "pair_aggjkr.cpp" in l and " -c " in l]
+    assert compiles and all("-fno-math-errno" in l for l in compiles)
+    lmp_make = os.path.join(src, "lmp_mpi")
+    out = subprocess.run([lmp_make, "-h"], capture_output=True, text=True).stdout
+    assert "USER-AGGJKR" in out.split("Installed packages:")[1].split("List of")[0]
+    deck = f"""
+units si
+atom_style sphere
+region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single 1.99e-7 0 0
+set type 1 diameter 2e-7
+set type 1 density 1000
+comm_modify vel yes
+neighbor 2e-8 bin
+pair_style aggjkr
+pair_coeff * * {ROOT}/potentials/ice.aggjkr ice
+run 0
+print "FORCE $(fx[2]:%.17g)"
+"""
+    forces = []
+    for exe in (lmp_make, LMP):
+        w = tmp_path / os.path.basename(exe)
+        w.mkdir()
+        (w / "in.deck").write_text(deck)
+        res = subprocess.run([exe, "-nocite", "-in", "in.deck"], cwd=w, capture_output=True,
+                             text=True)
+        assert res.returncode == 0, res.stdout + res.stderr
+        forces.append(float(res.stdout.split("FORCE ")[1].split()[0]))
+    assert forces[0] != 0.0
+    assert forces[0] == pytest.approx(forces[1], rel=1e-12)
 
 
 def test_cmake_in_tree_route(lammps_copy, tmp_path):

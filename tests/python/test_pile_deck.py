@@ -8,7 +8,7 @@ import subprocess
 import numpy as np
 
 from aggjkr import readers
-from conftest import LMP, MPIRUN, POTENTIALS, ROOT, new_lammps
+from conftest import LMP, MPIRUN, POTENTIALS, ROOT, needs_lammps, new_lammps
 
 DECK = os.path.join(ROOT, "examples", "pile-compression", "in.pile-compression")
 # a small pile whose top aggregate touches the top wall at once; tau is
@@ -49,6 +49,7 @@ def restart_state(path):
     return x, v
 
 
+@needs_lammps(20230802, "appending to fix ave/time files (keyword append, not in 29Sep2021)")
 def test_resume_continues_the_straight_run(pile10, tmp_path):
     straight, split = tmp_path / "straight", tmp_path / "split"
     straight.mkdir()
