@@ -200,9 +200,31 @@ def nearest(values, targets):
     return sorted(set(idx))
 
 
-def pressure_table(run, r_agg, phi_str_points=(0.3, 0.45, 0.6, 0.8, 1.0, 1.2), params=None):
+def running_mean(phi, values, rel=0.05):
+    """Mean of values over the rows whose phi lies within +-rel (relative)
+    of each row's: the wall pressures of a small pile swing by more than
+    their mean from one output to the next (few grain-wall contacts)."""
+    phi, values = np.asarray(phi, dtype=float), np.asarray(values, dtype=float)
+    order = np.argsort(phi)
+    ps, vs = phi[order], values[order]
+    csum = np.concatenate([[0.0], np.cumsum(vs)])
+    lo = np.searchsorted(ps, ps * (1 - rel), side="left")
+    hi = np.searchsorted(ps, ps * (1 + rel), side="right")
+    out = np.empty_like(vs)
+    out[order] = (csum[hi] - csum[lo]) / (hi - lo)
+    return out
+
+
+def mean_pressure(run):
+    """Running mean (+-5% in phi) of the mean of P_top and P_bottom."""
+    c = run.curve
+    return running_mean(c["phi"], 0.5 * (c["P_top"] + c["P_bottom"]))
+
+
+def pressure_table(run, r_agg, phi_str_points=(0.3, 0.45, 0.6, 0.8, 1.0, 1.2), params=None,
+                   rel=0.05):
     """Rows (phi_str, P_top, P_bottom, P_model, stage, ratio): means over the
-    rows within +-2% of each phi_str, the model evaluated at those same rows
+    rows within +-rel of each phi_str, the model averaged over those same rows
     (it is steep: near phi_str = 0.64 its value at the centre would differ
     from its mean), ratio = mean of P_top and P_bottom over the model's."""
     p = params or model.DEFAULT
@@ -210,7 +232,7 @@ def pressure_table(run, r_agg, phi_str_points=(0.3, 0.45, 0.6, 0.8, 1.0, 1.2), p
     s = phi / p.phi_agg
     rows = []
     for s0 in phi_str_points:
-        sel = np.abs(s - s0) <= 0.02 * s0
+        sel = np.abs(s - s0) <= rel * s0
         if not sel.any():
             rows.append((s0, np.nan, np.nan, np.nan, 0, np.nan))
             continue

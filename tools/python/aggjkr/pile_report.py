@@ -20,7 +20,8 @@ from matplotlib.collections import PatchCollection  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
 from . import model, plots  # noqa: E402
-from .pile import Run, nearest, pressure_table, first_crossing, read_snapshot, rotation_drop  # noqa: E402
+from .pile import (Run, first_crossing, mean_pressure, nearest, pressure_table,  # noqa: E402
+                   read_snapshot, rotation_drop)
 
 # phi of the paper's snapshot figures (Figs. 4, 5: initial, 0.160, 0.292,
 # 0.532) and of its phi_sect(z) figure (Fig. 6); phi_str of its delta_agg
@@ -46,6 +47,7 @@ def fig_pressure(run, r_agg, p, path):
     P = plots.model_curves(ax, grid, r_agg, p)
     ax.plot(phi, c["P_top"], "C3.", ms=2, label=r"$P_{\rm top}$")
     ax.plot(phi, c["P_bottom"], "C1.", ms=2, label=r"$P_{\rm bottom}$")
+    ax.plot(phi, mean_pressure(run), "C4-", lw=1.2, label=r"mean of both, $\pm$5% in $\phi$")
     # P_dyn = 1/2 rho phi v_wall^2 with the speed the wall actually had:
     # for an exp squeeze v_wall = L_z / tau and this falls as 1/phi
     pdyn = model.P_dyn(phi, run.v_wall(), p)
@@ -242,6 +244,8 @@ def summary(run, r_agg, p):
     lines = [f"r_agg = {r_agg / p.r:.0f} r, tau = {run.tau():.4g} s (from L_z(t)), "
              f"phi {c['phi'][0]:.4f} -> {c['phi'][-1]:.4f}, {int(c['step'][-1])} steps, "
              f"t = {c['time'][-1]:.4g} s", "",
+             "Pressures: means over the rows within +-5% of each phi_str; the model "
+             "averaged over the same rows.", "",
              "| phi_str | P_top (Pa) | P_bottom (Pa) | model P (Pa) | stage | measured/model |",
              "|---|---|---|---|---|---|"]
     for s0, pt, pb, pm, st, ratio in pressure_table(run, r_agg, params=p):
@@ -255,13 +259,17 @@ def summary(run, r_agg, p):
               f"V_rot,RMS falls fastest at phi_str = {rotation_drop(s, c['V_rot']):.3f} "
               "(paper: 0.55 at 32 r, 0.48 at 64 r)"]
     pdyn = model.P_dyn(c["phi"], run.v_wall(), p)
-    P = 0.5 * (c["P_top"] + c["P_bottom"])
-    over = (s >= 0.3) & (pdyn > 0.1 * P)
-    lines.append("P_dyn stays below 10% of the measured pressure above phi_str = 0.3"
-                 if not over.any() else
-                 f"P_dyn exceeds 10% of the measured pressure at {over.sum()} of "
-                 f"{(s >= 0.3).sum()} rows above phi_str = 0.3 (largest phi_str "
-                 f"{s[over].max():.3f})")
+    P = mean_pressure(run)
+    above = s >= 0.3
+    over = above & (pdyn > 0.1 * P)
+    # rows where the running mean is not positive count as P_dyn above it
+    ratio = pdyn[above] / np.where(P[above] > 0, P[above], np.nan)
+    worst = float(np.nanmax(ratio)) if np.isfinite(ratio).any() else float("nan")
+    lines.append(f"P_dyn / measured P (running mean) above phi_str = 0.3: at most {worst:.3g}"
+                 f" where P > 0 ({int(np.sum(P[above] <= 0))} rows with P <= 0); "
+                 + ("below 10% throughout" if not over.any() else
+                    f"above 10% at {over.sum()} of {above.sum()} rows (largest phi_str "
+                    f"{s[over].max():.3f})"))
     if run.totals is not None and len(run.totals["imbalance_before"]):
         lines.append("load balance: max/mean grains per rank before re-partitioning "
                      f"at most {np.max(run.totals['imbalance_before']):.3f}")
