@@ -1,0 +1,48 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
+"""Compare the compression curve of a run at one squeeze rate (the pile
+deck's compression.txt) with its continuation at another (in.rate_bias's
+rate.txt) over the phi range both cover: mean wall pressure, <Z_str>,
+<delta_agg>, <Z> in phi bins, and over the whole overlap.
+
+    PYTHONPATH=build/python /usr/bin/python3 bench/rate_bias/compare.py RUN/compression.txt rate.txt [BINS]
+"""
+import sys
+
+import numpy as np
+
+from aggjkr import pile
+from aggjkr.readers import read_ave_time
+
+
+def main():
+    base = pile.read_curve(sys.argv[1])
+    t = read_ave_time(sys.argv[2])
+    cols = list(t)
+    other = {"step": t[cols[0]], "phi": t[cols[3]], "P": 0.5 * (t[cols[4]] + t[cols[5]]),
+             "Z_str": t[cols[6]], "delta_agg": t[cols[7]], "Z": t[cols[8]]}
+    ref = {"phi": base["phi"], "P": 0.5 * (base["P_top"] + base["P_bottom"]),
+           "Z_str": base["Z_str"], "delta_agg": base["delta_agg"], "Z": base["Z"]}
+    lo, hi = other["phi"][1], other["phi"][-1]        # skip the first row (new wall's start)
+    nbins = int(sys.argv[3]) if len(sys.argv) > 3 else 4
+    edges = np.linspace(lo, hi, nbins + 1)
+    print(f"phi {lo:.4f} to {hi:.4f}: {np.sum((ref['phi'] >= lo) & (ref['phi'] <= hi))} rows of "
+          f"the first run, {np.sum(other['phi'] >= lo)} of the second")
+    print("| phi | P first (Pa) | P second (Pa) | second/first | <Z_str> first, second "
+          "| <delta_agg>/r first, second | <Z> first, second |")
+    print("|---|---|---|---|---|---|---|")
+    for a, b in zip(list(edges[:-1]) + [lo], list(edges[1:]) + [hi]):
+        r = (ref["phi"] >= a) & (ref["phi"] <= b)
+        o = (other["phi"] >= a) & (other["phi"] <= b)
+        o[0] = False
+        if not r.any() or not o.any():
+            continue
+        m = lambda d, s, k: float(np.mean(d[k][s]))
+        label = f"{a:.3f}-{b:.3f}" + (" (all)" if (a, b) == (lo, hi) else "")
+        print(f"| {label} | {m(ref, r, 'P'):.4g} | {m(other, o, 'P'):.4g} | "
+              f"{m(other, o, 'P') / m(ref, r, 'P'):.3f} | {m(ref, r, 'Z_str'):.2f}, "
+              f"{m(other, o, 'Z_str'):.2f} | {m(ref, r, 'delta_agg') / 1e-7:.2f}, "
+              f"{m(other, o, 'delta_agg') / 1e-7:.2f} | {m(ref, r, 'Z'):.3f}, {m(other, o, 'Z'):.3f} |")
+
+
+if __name__ == "__main__":
+    main()
