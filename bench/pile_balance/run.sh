@@ -7,7 +7,9 @@
 # (default 2000) steps, re-partitioned every 500 steps as the deck does
 # every balance_every steps. Prints, from LAMMPS's own counts, the grains per
 # rank at the end (Nlocal max / ave) and the largest imbalance just before a
-# re-partitioning (fix balance, f_balance[3] in totals.txt).
+# re-partitioning (fix balance, f_balance[3] in totals.txt); and, for
+# comparison, Nlocal max / ave of LAMMPS's static grid for the same state
+# (read_restart and run 0, no balancing).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
@@ -17,7 +19,17 @@ steps=${3:-2000}
 shift 3 2>/dev/null || shift $#
 ranks=${*:-2 4 8}
 lmp=${LMP:-$top/build/bin/lmp}
-printf "%10s %8s %6s %10s %10s %12s\n" step phi ranks max/ave max_before Nlocal_ave
+static=$(mktemp)
+cat > "$static" <<DECK
+read_restart \${restart}
+fix mol all property/atom mol ghost yes
+comm_modify vel yes
+neighbor 2e-8 bin
+pair_style aggjkr
+pair_coeff * * $top/potentials/ice.aggjkr ice
+run 0
+DECK
+printf "%10s %8s %6s %10s %10s %12s %12s\n" step phi ranks max/ave max_before Nlocal_ave static_grid
 for f in $(ls "$run"/pile.restart.* | sort -t. -k3 -n); do
   step=${f##*.}
   for n in $ranks; do
@@ -27,13 +39,17 @@ for f in $(ls "$run"/pile.restart.* | sort -t. -k3 -n); do
       -var restart "$f" -var ragg "$ragg" -var steps "$steps" -var every 500 \
       -var balance_every 500 -var snapshots 100000000 -var phi_end 0.99 \
       -var potentials "$top/potentials" > screen.txt 2>&1) || { tail -5 "$w/screen.txt"; exit 1; }
-    awk -v step="$step" -v n="$n" -v tot="$w/totals.txt" -v cur="$w/compression.txt" '
+    (cd "$w" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$n" "$lmp" \
+      -nocite -log static.log -in "$static" -var restart "$f" > /dev/null 2>&1) || { tail -5 "$w/static.log"; exit 1; }
+    st=$(awk '/^Nlocal:/ {printf "%.3f", $4 / $2}' "$w/static.log")
+    awk -v step="$step" -v n="$n" -v tot="$w/totals.txt" -v cur="$w/compression.txt" -v st="$st" '
       /^Nlocal:/ {ave = $2; max = $4}
       END {
         while ((getline l < tot) > 0) if (l !~ /^#/) { split(l, a); if (a[10] > before) before = a[10] }
         while ((getline l < cur) > 0) if (l !~ /^#/) { split(l, b); phi = b[4] }
-        printf "%10d %8.4f %6d %10.3f %10.3f %12.0f\n", step, phi, n, max / ave, before, ave
+        printf "%10d %8.4f %6d %10.3f %10.3f %12.0f %12s\n", step, phi, n, max / ave, before, ave, st
       }' "$w/log.lammps"
     rm -rf "$w"
   done
 done
+rm -f "$static"
