@@ -299,3 +299,23 @@ def test_model_without_stage_crossing_follows_stage_1_to_phi_max():
     assert P[:3] == pytest.approx(model.P_S1(s[:3], r_agg))
     assert P[3:] == pytest.approx(model.P_S2(s[3:], r_agg))
     assert np.all(P > 0)
+
+
+def test_fit_reports_no_plateau_when_the_curve_keeps_rising():
+    """A curve that is still on its linear branch at the end, or whose last
+    points rise in spikes, has no F_max: the fit says so (nan) instead of
+    putting a plateau at its last point."""
+    rng = np.random.default_rng(3)
+    d = np.linspace(0, 1.5e-6, 300)
+    r_agg = 16 * r
+    linear = model.aggregate_force(d, r_agg, k=3.0, Fmax=np.inf)
+    res = fit.fit_aggregate_force(d, linear * (1 + 0.05 * rng.standard_normal(d.size)), r_agg)
+    assert np.isnan(res.values["F_max"])
+    assert res.values["k_agg"] == pytest.approx(3.0, rel=0.05)
+    # a plateau at 1.2 uN reached at a third of the run is found
+    flat = model.aggregate_force(d, r_agg, k=3.0, Fmax=1.2e-6)
+    res = fit.fit_aggregate_force(d, flat * (1 + 0.05 * rng.standard_normal(d.size)), r_agg)
+    assert res.values["F_max"] == pytest.approx(1.2e-6, rel=0.03)
+    # a plateau followed by a steep final rise (a spike) is not a plateau at the end
+    spiky = np.where(d > 1.2e-6, flat + 3.0 * (d - 1.2e-6) * 4, flat)
+    assert np.isnan(fit.fit_aggregate_force(d, spiky, r_agg).values["F_max"])

@@ -28,6 +28,18 @@ def _check(x, y, n_min):
     return x[ok], y[ok]
 
 
+def plateau_reached(x, y, k, d_crit, d_off):
+    """Whether the data show the plateau the fit put at d_crit: at least 5
+    points beyond it, over at least a fifth of the linear branch's length,
+    and there the force rising at under a quarter of the slope k (a curve
+    that ended on its linear branch, or spiked, keeps rising)."""
+    beyond = x > d_crit
+    if beyond.sum() < 5 or x.max() - d_crit < 0.2 * (d_crit - d_off):
+        return False
+    slope = np.polyfit(x[beyond], y[beyond], 1)[0]
+    return abs(slope) < 0.25 * k
+
+
 def fit_aggregate_force(delta_wall, force, r_agg, delta_off=None, params=None):
     """k_agg, F_max (delta_off fixed, 1.5 r by default) of the section-4 law,
     plus Y_agg = 2 k / (pi r_agg)."""
@@ -49,7 +61,7 @@ def fit_aggregate_force(delta_wall, force, r_agg, delta_off=None, params=None):
             warnings.simplefilter("ignore")
             (k, Fmax), cov = curve_fit(f, x, y, p0=starts[int(np.argmin(sse))])
     ek, eF = np.sqrt(np.abs(np.diag(cov)))
-    plateau = Fmax / k + d_off < x.max()
+    plateau = plateau_reached(x, y, k, Fmax / k + d_off, d_off)
     if not plateau:
         # the run ended on the linear branch: F_max is only a lower bound; refit k alone
         g = lambda d, k: model.aggregate_force(d, r_agg, p, k=k, Fmax=np.inf, delta_off=d_off)
