@@ -10,8 +10,8 @@ import pytest
 
 from aggjkr import jkr
 from aggjkr.readers import compute_vector, fix_vector
-from conftest import (ICE_FILE, ICE_PAIR, R_GRAIN, TWO_GRAINS, force_on, jkr_stat, needs_lammps,
-                      new_lammps, roots_force)
+from conftest import (ICE_FILE, ICE_PAIR, R_GRAIN, TWO_GRAINS, force_on, grain_box, jkr_stat,
+                      needs_lammps, new_lammps, roots_force)
 
 D0, FC = ICE_PAIR.delta0, ICE_PAIR.Fc
 
@@ -318,3 +318,31 @@ compute z all agg/coordination
 thermo_style custom step c_z[1]
 run 0
 """, "ghost yes")
+
+
+def test_delete_atoms_with_compressed_ids_warns(tmp_path):
+    """Contact states are kept by partner ID: delete_atoms with its default
+    'compress yes' renumbers IDs, and the pair says so."""
+    log = str(tmp_path / "log.lammps")
+    lmp = new_lammps(log)
+    lmp.commands_string(grain_box(grains=((0, 0, 0), (1.99e-7, 0, 0), (0, 3e-7, 0))) + f"""
+pair_style aggjkr
+pair_coeff * * {ICE_FILE} ice
+run 0
+group first id 1
+delete_atoms group first compress yes
+run 0
+""")
+    lmp.close()
+    assert "atom IDs look renumbered" in open(log).read()
+    lmp = new_lammps(log)
+    lmp.commands_string(grain_box(grains=((0, 0, 0), (1.99e-7, 0, 0), (0, 3e-7, 0))) + f"""
+pair_style aggjkr
+pair_coeff * * {ICE_FILE} ice
+run 0
+group first id 1
+delete_atoms group first compress no
+run 0
+""")
+    lmp.close()
+    assert "atom IDs look renumbered" not in open(log).read()
