@@ -225,11 +225,12 @@ def fig_snapshots(run, p, path):
         y = ((t["y"] - box[1, 0]) % ly) / p.r
         ax.scatter(x, y, t["z"] / p.r, s=0.6, c=_colours(t["mol"]), depthshade=False,
                    linewidths=0)
+        # between the walls, as the paper draws it: the frame shrinks with L_z
         top = run.at_step(step, "L_z") / p.r
         ax.set_xlim(0, lx / p.r)
         ax.set_ylim(0, ly / p.r)
-        ax.set_zlim(0, (box[2, 1] - box[2, 0]) / p.r)
-        ax.set_box_aspect((lx, ly, box[2, 1] - box[2, 0]))
+        ax.set_zlim(0, top)
+        ax.set_box_aspect((lx / p.r, ly / p.r, top))
         ax.set_title(rf"$\phi$ = {phi:.3f}, $L_z$ = {top:.0f} r", fontsize=9)
         ax.set_xticks([])
         ax.set_yticks([])
