@@ -368,6 +368,19 @@ void PairAggJKR::init_style()
                "'comm_modify vel yes' to the input");
 
   AggJKRCompat::request_half_history_list(neighbor, this, instance_me);
+#if !AGGJKR_MODERN_LAMMPS
+  // 29Sep2021's fix NEIGH_HISTORY clears the special bits of the neighbor
+  // list, so a bonded pair that special_bonds keeps in the list (lj 0 but
+  // coul not 0) could not be told apart and would interact
+  if (atom->molecular)
+    for (int k = 1; k <= 3; k++)
+      if (force->special_lj[k] == 0.0 && force->special_coul[k] != 0.0)
+        error->all(FLERR,
+                   "Pair aggjkr cannot exclude bonded pairs with special_bonds lj 0 and coul "
+                   "{} on this LAMMPS (its fix NEIGH_HISTORY drops the special bits); set "
+                   "coul 0 as well, or use LAMMPS 2Aug2023 or newer",
+                   force->special_coul[k]);
+#endif
 
   // the contact-state fix replaces its placeholder so fix order stays put.
   // Never its /omp variant (trysuffix 0): FixNeighHistoryOMP (LAMMPS

@@ -262,6 +262,9 @@ compute z all agg/coordination
 compute vel all agg/velocity chunk walls {R}
 compute sect all agg/section walls 20
 compute cont all agg/contact chunk {R}
+# in the thermo output, so that they are current for the print (29Sep2021)
+thermo_style custom step c_cont[1] c_cont[3] c_z[1] c_z[2] c_vel[1] c_vel[2] c_sect[10][2]
+thermo 1000
 run 2000
 print "VALUES $(c_cont[1]) $(c_cont[3]:%.15e) $(c_z[1]:%.15e) $(c_z[2]:%.15e) $(c_vel[1]:%.15e) $(c_vel[2]:%.15e) $(c_sect[10][2]:%.15e)"
 """

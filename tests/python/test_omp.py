@@ -27,6 +27,9 @@ fix walls all wall/aggjkr zlo 0 zhi $(zhi:%.17g) squeeze exp 2e-7
 fix nve all nve
 timestep 2e-11
 compute jkr all pair aggjkr
+# in the thermo output, so that they are current for the print (29Sep2021)
+thermo_style custom step c_jkr[1] c_jkr[2] c_jkr[3] c_jkr[4] f_walls[1] f_walls[2] f_walls[14] f_walls[15]
+thermo 500
 run 0
 write_dump all custom start.dump id fx fy fz modify format float %.17g
 run {steps}

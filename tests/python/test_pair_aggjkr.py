@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from aggjkr import jkr
-from conftest import (BIN, ICE_FILE, ICE_PAIR, MASS, R_GRAIN, force_on, jkr_stat, new_lammps,
-                      place, read_state, roots_force, run_lmp, two_grains)
+from conftest import (BIN, ICE_FILE, ICE_PAIR, MASS, R_GRAIN, force_on, jkr_stat, needs_lammps,
+                      new_lammps, place, read_state, roots_force, run_lmp, two_grains)
 
 D0, FC = ICE_PAIR.delta0, ICE_PAIR.Fc
 
@@ -37,6 +37,7 @@ def test_no_force_before_touch(lmp):
     assert place(lmp, 0.0) == pytest.approx(-8.0 / 9.0 * FC, rel=1e-9)   # forms at touch
 
 
+@needs_lammps(20230802, "stock pair granular jkr without tangential history")
 def test_stock_granular_lets_go_earlier():
     """Stock JKR ends at the force-controlled pull-off (delta = -0.397 delta0);
     ours keeps the contact to delta_c = -0.825 delta0."""
@@ -261,6 +262,7 @@ def test_counts_match_across_ranks(tmp_path, aggregate):
     assert res[0][3] == pytest.approx(res[1][3], rel=1e-10)
 
 
+@needs_lammps(20230802, "stock pair granular jkr without tangential history")
 def test_agrees_with_stock_granular_on_aggregate(tmp_path, aggregate):
     """Per-grain forces of a compressed, then slightly expanded aggregate with
     random velocities (damping on): ours = pair granular jkr + viscoelastic

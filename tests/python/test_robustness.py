@@ -11,7 +11,7 @@ import pytest
 from aggjkr import jkr
 from aggjkr.readers import compute_vector, fix_vector
 from conftest import (ICE_FILE, ICE_PAIR, R_GRAIN, TWO_GRAINS, force_on, grain_box, jkr_stat,
-                      needs_lammps, new_lammps, roots_force)
+                      LAMMPS_DATE, needs_lammps, new_lammps, roots_force)
 
 D0, FC = ICE_PAIR.delta0, ICE_PAIR.Fc
 
@@ -237,6 +237,7 @@ run 0
     assert f4 == pytest.approx(roots_force(ICE_PAIR, 0.5e-9 / D0), rel=1e-9)
 
 
+@needs_lammps(20230802, "special bits kept by fix NEIGH_HISTORY (29Sep2021 clears them)")
 def test_special_bonds_zero_excludes_bonded_grains():
     """A bonded pair with special_bonds lj 0 (coul 1 keeps it in the
     neighbor list) has no contact force, as in pair granular."""
@@ -266,6 +267,23 @@ pair_coeff * * {ICE_FILE} ice
         lmp.close()
     assert forces[0.0] == 0.0
     assert forces[1.0] == pytest.approx(roots_force(ICE_PAIR, 1e-9 / D0), rel=1e-9)
+
+
+@pytest.mark.skipif(LAMMPS_DATE >= 20230802, reason="only older LAMMPS refuses")
+def test_special_bonds_zero_is_refused_on_old_lammps():
+    raises(grain_box(grains=()).replace("atom_style sphere", "atom_style hybrid sphere bond")
+           .replace("create_box 1 box", "create_box 1 box bond/types 1 extra/bond/per/atom 1 "
+                    "extra/special/per/atom 2")
+           .replace("set type 1", "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1.99e-7 0 0"
+                    "\nset type 1", 1) + f"""
+bond_style zero
+bond_coeff 1
+pair_style aggjkr
+pair_coeff * * {ICE_FILE} ice
+special_bonds lj 0.0 1.0 1.0 coul 1.0 1.0 1.0
+create_bonds single/bond 1 1 2
+run 0
+""", "cannot exclude bonded pairs")
 
 
 # ---------------------------------------------------------------- the aggregate computes
