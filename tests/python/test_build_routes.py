@@ -151,6 +151,7 @@ def test_make_route_builds_and_runs(lammps_copy, tmp_path):
     deck = f"""
 units si
 atom_style sphere
+atom_modify map array
 region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
 create_box 1 box
 create_atoms 1 single 0 0 0
@@ -158,6 +159,7 @@ create_atoms 1 single 1.99e-7 0 0
 set type 1 diameter 2e-7
 set type 1 density 1000
 comm_modify vel yes
+timestep 1e-11
 neighbor 2e-8 bin
 pair_style aggjkr
 pair_coeff * * {ROOT}/potentials/ice.aggjkr ice
