@@ -9,7 +9,10 @@
 # rank at the end (Nlocal max / ave) and the largest imbalance just before a
 # re-partitioning (fix balance, f_balance[3] in totals.txt); and, for
 # comparison, Nlocal max / ave of LAMMPS's static grid for the same state
-# (read_restart and run 0, no balancing).
+# (read_restart and run 0, no balancing). PROCS="1 1 *" (for instance)
+# sets the deck's processor grid.
+# TAU: the squeeze time scale the restart files were written with (the
+# wall fix refuses another one)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
@@ -38,7 +41,8 @@ for f in $(ls "$run"/pile.restart.* | sort -t. -k3 -n); do
       "$lmp" -nocite -log log.lammps -in "$top/examples/pile-compression/in.pile-compression" \
       -var restart "$f" -var ragg "$ragg" -var steps "$steps" -var every 500 \
       -var balance_every 500 -var snapshots 100000000 -var phi_end 0.99 \
-      -var potentials "$top/potentials" > screen.txt 2>&1) || { tail -5 "$w/screen.txt"; exit 1; }
+      -var potentials "$top/potentials" ${TAU:+-var tau "$TAU"} ${PROCS:+-var procs "$PROCS"} > screen.txt 2>&1) ||
+      { tail -5 "$w/screen.txt"; exit 1; }
     (cd "$w" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$n" "$lmp" \
       -nocite -log static.log -in "$static" -var restart "$f" > /dev/null 2>&1) || { tail -5 "$w/static.log"; exit 1; }
     st=$(awk '/^Nlocal:/ {printf "%.3f", $4 / $2}' "$w/static.log")

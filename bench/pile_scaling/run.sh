@@ -6,6 +6,8 @@
 # threads runs with -sf omp. The 1x1 layout runs first and last, to see drift.
 # Prints the loop time of each, core-us per atom-step, and the speed-up and
 # efficiency of each layout against the mean of the 1x1 runs.
+# TAU: the squeeze time scale the restart files were written with (the
+# wall fix refuses another one)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
@@ -30,7 +32,7 @@ for layout in $layouts; do
     --bind-to none "$lmp" -nocite -log log.lammps "${sf[@]}" \
     -in "$top/examples/pile-compression/in.pile-compression" "${source_var[@]}" \
     -var ragg "$ragg" -var steps "$steps" -var every 1000 -var snapshots 100000000 \
-    -var phi_end 0.99 -var potentials "$top/potentials" > screen.txt 2>&1) ||
+    -var phi_end 0.99 -var potentials "$top/potentials" ${TAU:+-var tau "$TAU"} > screen.txt 2>&1) ||
     { tail -5 "$w/screen.txt"; exit 1; }
   # the last 'Loop time' line is the main run
   line=$(grep "^Loop time of" "$w/log.lammps" | tail -1)

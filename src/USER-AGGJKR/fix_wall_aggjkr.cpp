@@ -468,15 +468,44 @@ double FixWallAggJKR::compute_vector(int n)
    global restart: elapsed time and running totals (all ranks call this)
 ------------------------------------------------------------------------- */
 
+// first value of the global restart data: a negative format tag, since the
+// files of the first version began with the elapsed time (>= 0)
+static constexpr double RESTART_FORMAT_2 = -2.0;
+
 void FixWallAggJKR::write_restart(FILE *fp)
 {
-  const double t = elapsed();
-  AggJKR::write_summed(fp, world, comm->me, &t, 1, totals, 4);
+  // the squeeze settings go along so that a resumed run can check them
+  const double head[6] = {RESTART_FORMAT_2, elapsed(), (double) squeeze, tau, speed, zhi0};
+  AggJKR::write_summed(fp, world, comm->me, head, 6, totals, 4);
 }
 
 void FixWallAggJKR::restart(char *buf)
 {
-  AggJKR::read_summed(buf, comm->me, &elapsed_time, 1, totals, 4);
+  double first;
+  memcpy(&first, buf, sizeof(double));
+  if (first == RESTART_FORMAT_2) {
+    double head[6];
+    AggJKR::read_summed(buf, comm->me, head, 6, totals, 4);
+    elapsed_time = head[1];
+    // the wall's position is zlo + (zhi0 - zlo) f(t): other settings than
+    // those the file was written with would move it at once
+    const bool same = (int) head[2] == (int) squeeze && head[3] == tau && head[4] == speed &&
+        head[5] == zhi0;
+    if (!same) {
+      const char *mode[3] = {"none", "exp", "velocity"};
+      const int m = (int) head[2];
+      error->all(FLERR,
+                 "Fix wall/aggjkr {}: the restart file was written with squeeze {} (tau {}, "
+                 "speed {}) and zhi {}; this fix has squeeze {} (tau {}, speed {}) and zhi {}: "
+                 "the top wall would jump. Give the same settings (e.g. the same -var tau), or "
+                 "give the fix another ID to start a new squeeze from the wall's position",
+                 id, (m >= 0 && m <= 2) ? mode[m] : "?", head[3], head[4], head[5],
+                 mode[squeeze], tau, speed, zhi0);
+    }
+  } else {
+    // first format: elapsed time, totals
+    AggJKR::read_summed(buf, comm->me, &elapsed_time, 1, totals, 4);
+  }
   checked_start = true;    // a continued run, not a start
   restored = true;
 }

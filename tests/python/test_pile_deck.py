@@ -118,3 +118,13 @@ def test_phi_end_below_the_start_is_refused(pile10, tmp_path):
     assert rc != 0
     assert "ERROR: phi_end = 0.05 is not above phi" in out
     assert not os.path.exists(tmp_path / "compression.txt")
+
+
+def test_resume_with_another_squeeze_is_refused(pile10, tmp_path):
+    """The restart file carries the squeeze settings: resuming with another
+    tau would make the top wall jump, and the wall fix says so."""
+    rc, out = run_deck(tmp_path, np_ranks=1, data=pile10, steps=100)
+    assert rc == 0, out
+    rc, out = run_deck(tmp_path, np_ranks=1, restart="pile.restart.100", tau=2e-6, steps=10)
+    assert rc != 0
+    assert "the top wall would jump" in out and "tau 1e-06" in out
