@@ -204,3 +204,14 @@ def test_read_dump_refuses_truncated_block(tmp_path):
     (tmp_path / "d.dump").write_text("\n".join(lines[:-1]) + "\n")
     with pytest.raises(FormatError, match="3 of 4 rows"):
         pile.read_dump(str(tmp_path / "d.dump"))
+
+
+def test_committed_run_reached_stage_3_and_redraws(tmp_path):
+    """examples/pile-compression/results holds a run to phi >= 0.65, and
+    pile-report draws every figure from what is committed there."""
+    from conftest import ROOT
+    results = os.path.join(ROOT, "examples", "pile-compression", "results")
+    run = pile.Run(results)
+    assert run.curve["phi"][-1] >= 0.65
+    drawn = pile_report.report(results, 12, str(tmp_path / "figs"))
+    assert sorted(drawn) == sorted(list(pile_report.FIGURES) + ["summary"])
