@@ -364,3 +364,15 @@ run 0
 """)
     lmp.close()
     assert "atom IDs look renumbered" not in open(log).read()
+
+
+def test_fix_adapt_of_pair_parameters_is_refused():
+    """init_one re-mixes the coefficients from the materials, so an adapted
+    value would be undone: the pair offers none to fix adapt, which stops."""
+    raises(TWO_GRAINS + f"""
+pair_style aggjkr
+pair_coeff * * {ICE_FILE} ice
+variable g equal 0.05
+fix soft all adapt 1 pair aggjkr gamma * * v_g
+run 1
+""", "not supported")
