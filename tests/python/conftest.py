@@ -43,15 +43,19 @@ def lmp():
     inst.close()
 
 
-def grain_box(boundary="p p p", z=(-5e-7, 5e-7), grains=((0, 0, 0),)):
+def grain_box(boundary="p p p", z=(-5e-7, 5e-7), grains=((0, 0, 0),), types=1, half=5e-7):
     """The preamble the tests share: SI units, atom_style sphere, a box of
-    1 um in x and y (and z as given), ice grains of r = 0.1 um and 1000
-    kg/m^3 at the given centres, ghost velocities, timestep 10 ps, skin
-    20 nm. Values may be '{name}' placeholders for str.format."""
+    2 half in x and y (and z as given), ice grains of r = 0.1 um and 1000
+    kg/m^3 at the given centres (x, y, z) of type 1 or (type, x, y, z),
+    ghost velocities, timestep 10 ps, skin 20 nm. Values may be '{name}'
+    placeholders for str.format."""
     lines = ["units si", "atom_style sphere", "atom_modify map array", f"boundary {boundary}",
-             f"region box block -5e-7 5e-7 -5e-7 5e-7 {z[0]} {z[1]}", "create_box 1 box"]
-    lines += [f"create_atoms 1 single {x} {y} {zz}" for x, y, zz in grains]
-    lines += ["set type 1 diameter 2e-7", "set type 1 density 1000", "comm_modify vel yes",
+             f"region box block {-half} {half} {-half} {half} {z[0]} {z[1]}",
+             f"create_box {types} box"]
+    for g in grains:
+        t, (x, y, zz) = (1, g) if len(g) == 3 else (g[0], g[1:])
+        lines.append(f"create_atoms {t} single {x} {y} {zz}")
+    lines += ["set group all diameter 2e-7", "set group all density 1000", "comm_modify vel yes",
               "timestep 1e-11", "neighbor 2e-8 bin", "neigh_modify delay 0 every 1 check yes"]
     return "\n" + "\n".join(lines) + "\n"
 

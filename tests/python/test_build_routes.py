@@ -10,11 +10,18 @@ import subprocess
 
 import pytest
 
-from conftest import LMP, ROOT, needs_lammps, run_lmp
+from conftest import LMP, ROOT, grain_box, needs_lammps, run_lmp
 
 PKG = os.path.join(ROOT, "src", "USER-AGGJKR")
 PRISTINE = os.environ.get("AGGJKR_LAMMPS_PRISTINE", "")
 PLUGIN = os.environ.get("AGGJKR_PLUGIN", "")
+# two grains in contact: the force one LAMMPS build gives and another must
+CONTACT_FORCE_DECK = grain_box(grains=((0, 0, 0), (1.99e-7, 0, 0))) + f"""
+pair_style aggjkr
+pair_coeff * * {ROOT}/potentials/ice.aggjkr ice
+run 0
+print "FORCE $(fx[2]:%.17g)"
+"""
 
 
 def package_styles():
@@ -43,26 +50,7 @@ def test_lmp_lists_package_and_every_style():
 
 def test_plugin_registers_every_style_and_computes(tmp_path):
     assert os.path.exists(PLUGIN), PLUGIN
-    deck = f"""
-plugin load {PLUGIN}
-plugin list
-units si
-atom_style sphere
-atom_modify map array
-region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
-create_box 1 box
-create_atoms 1 single 0 0 0
-create_atoms 1 single 1.99e-7 0 0
-set type 1 diameter 2e-7
-set type 1 density 1000
-comm_modify vel yes
-timestep 1e-11
-neighbor 2e-8 bin
-pair_style aggjkr
-pair_coeff * * {ROOT}/potentials/ice.aggjkr ice
-run 0
-print "FORCE $(fx[2]:%.17g)"
-"""
+    deck = f"plugin load {PLUGIN}\nplugin list\n" + CONTACT_FORCE_DECK
     rc, out = run_lmp(deck, str(tmp_path))
     assert rc == 0, out
     for kind, name in package_styles():
@@ -148,24 +136,7 @@ def test_make_route_builds_and_runs(lammps_copy, tmp_path):
     lmp_make = os.path.join(src, "lmp_mpi")
     out = subprocess.run([lmp_make, "-h"], capture_output=True, text=True).stdout
     assert "USER-AGGJKR" in out.split("Installed packages:")[1].split("List of")[0]
-    deck = f"""
-units si
-atom_style sphere
-atom_modify map array
-region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
-create_box 1 box
-create_atoms 1 single 0 0 0
-create_atoms 1 single 1.99e-7 0 0
-set type 1 diameter 2e-7
-set type 1 density 1000
-comm_modify vel yes
-timestep 1e-11
-neighbor 2e-8 bin
-pair_style aggjkr
-pair_coeff * * {ROOT}/potentials/ice.aggjkr ice
-run 0
-print "FORCE $(fx[2]:%.17g)"
-"""
+    deck = CONTACT_FORCE_DECK
     forces = []
     for exe in (lmp_make, LMP):
         w = tmp_path / os.path.basename(exe)

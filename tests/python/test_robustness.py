@@ -145,18 +145,7 @@ def test_deposited_grains_of_a_new_type_touch(tmp_path):
     mol.write_text("one grain\n\n1 atoms\n\nCoords\n\n1 0 0 0\n\nTypes\n\n1 2\n\n"
                    "Diameters\n\n1 2e-7\n\nMasses\n\n1 4.18879e-18\n")
     lmp = new_lammps()
-    lmp.commands_string(f"""
-units si
-atom_style sphere
-boundary p p f
-region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
-create_box 2 box
-create_atoms 1 single 0 0 -2e-7
-set type 1 diameter 2e-7
-set type 1 density 1000
-comm_modify vel yes
-neighbor 2e-8 bin
-neigh_modify delay 0 every 1 check yes
+    lmp.commands_string(grain_box("p p f", types=2, grains=((0, 0, -2e-7),)) + f"""
 pair_style aggjkr
 pair_coeff * * {ICE_FILE} ice ice
 compute jkr all pair aggjkr
@@ -182,19 +171,8 @@ def test_hybrid_with_null_types_and_a_wall_on_one_of_them():
     """Type 1 is aggjkr, type 2 another style: pair_coeff * * FILE takes NULL,
     and the wall needs the material of its own group's types only."""
     lmp = new_lammps()
-    lmp.commands_string(f"""
-units si
-atom_style sphere
-boundary p p f
-region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
-create_box 2 box
-create_atoms 1 single 0 0 0
-create_atoms 1 single 1.99e-7 0 0
-create_atoms 2 single 0 3e-7 0
-set group all diameter 2e-7
-set group all density 1000
-comm_modify vel yes
-neighbor 2e-8 bin
+    lmp.commands_string(grain_box("p p f", types=2, grains=(
+        (1, 0, 0, 0), (1, 1.99e-7, 0, 0), (2, 0, 3e-7, 0))) + f"""
 pair_style hybrid aggjkr zero 1e-7
 pair_coeff * * aggjkr {ICE_FILE} ice NULL
 pair_coeff 1 2 zero
@@ -211,20 +189,8 @@ run 0
 
 def test_two_aggjkr_instances_in_hybrid_keep_their_own_contacts():
     lmp = new_lammps()
-    lmp.commands_string(f"""
-units si
-atom_style sphere
-boundary p p p
-region box block -1e-6 1e-6 -1e-6 1e-6 -1e-6 1e-6
-create_box 2 box
-create_atoms 1 single 0 0 0
-create_atoms 1 single 1.99e-7 0 0
-create_atoms 2 single 0 5e-7 0
-create_atoms 2 single 1.995e-7 5e-7 0
-set group all diameter 2e-7
-set group all density 1000
-comm_modify vel yes
-neighbor 2e-8 bin
+    lmp.commands_string(grain_box(z=(-1e-6, 1e-6), half=1e-6, types=2, grains=(
+        (1, 0, 0, 0), (1, 1.99e-7, 0, 0), (2, 0, 5e-7, 0), (2, 1.995e-7, 5e-7, 0))) + f"""
 pair_style hybrid aggjkr aggjkr
 pair_coeff * * aggjkr 1 {ICE_FILE} ice NULL
 pair_coeff * * aggjkr 2 {ICE_FILE} NULL ice
@@ -274,8 +240,8 @@ def test_special_bonds_zero_is_refused_on_old_lammps():
     raises(grain_box(grains=()).replace("atom_style sphere", "atom_style hybrid sphere bond")
            .replace("create_box 1 box", "create_box 1 box bond/types 1 extra/bond/per/atom 1 "
                     "extra/special/per/atom 2")
-           .replace("set type 1", "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1.99e-7 0 0"
-                    "\nset type 1", 1) + f"""
+           .replace("set group all", "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1.99e-7 0 0"
+                    "\nset group all", 1) + f"""
 bond_style zero
 bond_coeff 1
 pair_style aggjkr
