@@ -71,58 +71,74 @@ inline double delta_ratio(double x) { return 3.0 * x * x - 2.0 * std::sqrt(x); }
 /* max(v, 0) without a branch, so loops over contacts vectorise */
 inline double clamp_positive(double v) { return 0.5 * (v + std::fabs(v)); }
 
-/* Cube root of w > 0 (normal, not huge): a float bit-level estimate (Blinn's
-   constant, ~3% error) refined by three Halley steps y <- y (y^3 + 2w) /
-   (2y^3 + w), whose error falls as 3e-2 -> 1e-5 -> 1e-15 -> round-off.
-   A fixed, branch-free sequence of arithmetic, i.e. an evaluation of cbrt
-   (as libm's is), that compilers vectorise where std::cbrt stays scalar. */
-inline double cube_root(double w)
+/* 1 / cbrt(q) for q > 0 (normal, not huge): a float bit-level estimate
+   (error under 4% with this constant) refined by two third-order steps
+   t <- t (1 + e/3 + 2e^2/9), e = 1 - q t^3 (the series of (1 - e)^(-1/3)),
+   and one Newton step: errors 4e-2 -> 3e-4 -> 1e-10 -> 3e-16 (1 ulp) over
+   q in [1/36, 1e12]. Only multiplications and additions: compilers
+   vectorise it where std::cbrt stays scalar, and it costs no division. */
+inline double inverse_cube_root(double q)
 {
-  const float wf = (float) w;
+  const float qf = (float) q;
   int32_t bits;
-  std::memcpy(&bits, &wf, sizeof(bits));
-  bits = (int32_t) ((double) bits * (1.0 / 3.0)) + 709921077;
-  float yf;
-  std::memcpy(&yf, &bits, sizeof(yf));
-  double y = yf;
-  double y3 = y * y * y;
-  y *= (y3 + 2.0 * w) / (2.0 * y3 + w);
-  y3 = y * y * y;
-  y *= (y3 + 2.0 * w) / (2.0 * y3 + w);
-  y3 = y * y * y;
-  y *= (y3 + 2.0 * w) / (2.0 * y3 + w);
-  return y;
+  std::memcpy(&bits, &qf, sizeof(bits));
+  bits = 1419967116 - (int32_t) ((double) bits * (1.0 / 3.0));
+  float tf;
+  std::memcpy(&tf, &bits, sizeof(tf));
+  double t = tf;
+  double e = 1.0 - q * t * t * t;
+  t *= 1.0 + e * (1.0 / 3.0 + e * (2.0 / 9.0));
+  e = 1.0 - q * t * t * t;
+  t *= 1.0 + e * (1.0 / 3.0 + e * (2.0 / 9.0));
+  e = 1.0 - q * t * t * t;
+  return t * (1.0 + e * (1.0 / 3.0));
 }
 
-/* x = a/a0 on the stable branch (x >= 6^(-2/3)) for s = delta/delta0 >= -BREAK_RATIO.
-   Closed form: with y = sqrt(x), 3y^4 - 2y - s = 0. Ferrari's resolvent
-   m^3 + (s/3) m - 1/18 = 0 has one real root m > 0 whenever s >= -(9/16)^(1/3)
-   (its discriminant 1/1296 + s^3/729 vanishes exactly at the break point).
-   Cardano gives m = A + B, A = cbrt(1/36 + sqrt(disc)), AB = -s/9; we use
-   m = (1/18) / (A^2 - AB + B^2) = (1/18) A^2 / (A^4 - AB A^2 + AB^2), which
-   has no cancellation for large s. Then u = sqrt(2m) and
-   y = (u + sqrt(4/(3u) - u^2)) / 2 (the larger root). No iteration on the
-   contact equation and no branches; sqrt arguments are clamped at 0 against
-   round-off at the break point. */
-inline double contact_radius_ratio(double s)
+/* sqrt(a/a0) on the stable branch (a/a0 >= 6^(-2/3)) for s = delta/delta0
+   >= -BREAK_RATIO. Closed form: y = sqrt(a/a0) solves 3y^4 - 2y - s = 0.
+   Ferrari's resolvent m^3 + (s/3) m - 1/18 = 0 has one real root m > 0
+   whenever s >= -(9/16)^(1/3) (its discriminant 1/1296 + s^3/729 vanishes
+   exactly at the break point). Cardano gives m = A + B with
+   A = cbrt(1/36 + sqrt(disc)) and AB = -s/9; we use
+   m = (1/18) / D, D = A^2 - AB + B^2, which has no cancellation for large
+   s. Then u = sqrt(2m) = 1 / (3 sqrt(D)) and y = (u + sqrt(4/(3u) - u^2))/2
+   (the larger root), with 4/(3u) = 4 sqrt(D). No iteration on the contact
+   equation, no branches, two divisions (1/A is the inverse cube root);
+   sqrt arguments are clamped at 0 against round-off at the break point.
+   Accuracy in a/a0: 2e-15 relative for s > -0.5; near the break, where
+   d(a)/d(delta) is infinite, 1e-12, which is a change of delta below 1e-20
+   delta0. */
+inline double contact_radius_root(double s)
 {
   const double disc = 1.0 / 1296.0 + s * s * s / 729.0;
-  const double A = cube_root(1.0 / 36.0 + std::sqrt(clamp_positive(disc)));
+  const double q = 1.0 / 36.0 + std::sqrt(clamp_positive(disc));
+  const double A_inv = inverse_cube_root(q);
+  const double A = q * A_inv * A_inv;
   const double AB = -s / 9.0;
-  const double A2 = A * A;
-  const double m = (1.0 / 18.0) * A2 / (A2 * A2 - AB * A2 + AB * AB);
-  const double u = std::sqrt(2.0 * m);
-  const double w = 4.0 / (3.0 * u) - u * u;
-  const double y = 0.5 * (u + std::sqrt(clamp_positive(w)));
+  const double B = AB * A_inv;
+  const double D = A * A - AB + B * B;
+  const double sqrt_D = std::sqrt(D);
+  const double u = (1.0 / 3.0) / sqrt_D;
+  const double w = 4.0 * sqrt_D - u * u;
+  return 0.5 * (u + std::sqrt(clamp_positive(w)));
+}
+
+/* x = a/a0 on the stable branch for s = delta/delta0 >= -BREAK_RATIO. */
+inline double contact_radius_ratio(double s)
+{
+  const double y = contact_radius_root(s);
   return y * y;
 }
 
-/* F_E / Fc at reduced contact radius x. */
-inline double force_ratio(double x)
+/* F_E / Fc at y = sqrt(a/a0): 4 x^3 - 4 x^(3/2). */
+inline double force_ratio_of_root(double y)
 {
-  const double x32 = x * std::sqrt(x);
-  return 4.0 * x32 * (x32 - 1.0);
+  const double y3 = y * y * y;
+  return 4.0 * y3 * (y3 - 1.0);
 }
+
+/* F_E / Fc at reduced contact radius x. */
+inline double force_ratio(double x) { return force_ratio_of_root(std::sqrt(x)); }
 
 /* Work done on the contact from touch (s = 0, where the contact forms) to
    x, in units of Fc delta0: U = integral of F_E d(delta) along the branch.
@@ -146,14 +162,15 @@ inline double stiffness_ratio(double x)
   return (12.0 * x * x - 6.0 * sx) / (6.0 * x - 1.0 / sx);
 }
 
-/* The normal force of a contact at contact radius ratio x, compressing at
-   d(delta)/dt = rate: elastic F_E = Fc f(x) and damping F_D = C_D a0 x rate.
-   The one place the two are formed: contact_force() below and the
-   vectorised loop of pair aggjkr (which holds Fc and C_D a0 per contact). */
-inline double elastic_force(double Fc, double x) { return Fc * force_ratio(x); }
-inline double damping_force(double damping_a0, double x, double rate)
+/* The normal force of a contact at y = sqrt(a/a0), compressing at
+   d(delta)/dt = rate: elastic F_E = Fc f(y^2) and damping
+   F_D = C_D a0 y^2 rate. The one place the two are formed: contact_force()
+   below and the vectorised loop of pair aggjkr (which holds Fc and C_D a0
+   per contact). */
+inline double elastic_force(double Fc, double y) { return Fc * force_ratio_of_root(y); }
+inline double damping_force(double damping_a0, double y, double rate)
 {
-  return damping_a0 * x * rate;
+  return damping_a0 * (y * y) * rate;
 }
 
 /* Contact state for one evaluation. */
@@ -168,10 +185,11 @@ struct ContactForce {
 inline ContactForce contact_force(const Contact &c, double delta, double delta_rate)
 {
   ContactForce out;
-  const double x = contact_radius_ratio(delta / c.delta0);
+  const double y = contact_radius_root(delta / c.delta0);
+  const double x = y * y;
   out.a = x * c.a0;
-  out.elastic = elastic_force(c.Fc, x);
-  out.damping = damping_force(c.damping * c.a0, x, delta_rate);
+  out.elastic = elastic_force(c.Fc, y);
+  out.damping = damping_force(c.damping * c.a0, y, delta_rate);
   out.energy = c.Fc * c.delta0 * energy_ratio(x);
   return out;
 }

@@ -35,16 +35,32 @@ using AggJKR::Contact;
 /* pass 2 of the force loop: everything per contact that is arithmetic --
    distance, compression, the closed-form contact radius, elastic and
    damping force -- in one loop without branches that the compiler
-   vectorises; also built for AVX2 and picked at run time where the CPU has
-   it. Inputs and outputs are the batch's arrays. */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX2__)
-__attribute__((target_clones("avx2", "default")))
+   vectorises; also built for AVX2 and AVX-512 and picked at run time where
+   the CPU has them (measured in bench/README.md: AVX-512 halves this
+   pass). Inputs and outputs are the batch's arrays. With UNIFORM (all
+   contacts alike) radsum, delta0_inv, Fc and damp_a0 hold one value. */
+#if defined(__GNUC__)
+#define AGGJKR_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define AGGJKR_ALWAYS_INLINE inline
 #endif
-static void contact_forces(int n, const double *__restrict rsq, const double *__restrict radsum,
-                           const double *__restrict vdot, const double *__restrict delta0_inv,
-                           const double *__restrict Fc, const double *__restrict damp_a0,
-                           double *__restrict xr, double *__restrict fpair,
-                           double *__restrict power)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX512F__)
+#define AGGJKR_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define AGGJKR_SIMD_CLONES
+#endif
+
+template <bool UNIFORM> static AGGJKR_ALWAYS_INLINE double per_contact(const double *a, int k)
+{
+  return UNIFORM ? a[0] : a[k];
+}
+
+template <bool UNIFORM>
+static AGGJKR_ALWAYS_INLINE void contact_forces_body(
+    int n, const double *__restrict rsq, const double *__restrict radsum,
+    const double *__restrict vdot, const double *__restrict delta0_inv,
+    const double *__restrict Fc, const double *__restrict damp_a0, double *__restrict xr,
+    double *__restrict fpair, double *__restrict power)
 {
 #if defined(_OPENMP)
 #pragma omp simd
@@ -52,13 +68,28 @@ static void contact_forces(int n, const double *__restrict rsq, const double *__
   for (int k = 0; k < n; k++) {
     const double r = std::sqrt(rsq[k]);
     const double rinv = 1.0 / r;
-    const double x = AggJKR::contact_radius_ratio((radsum[k] - r) * delta0_inv[k]);
+    const double y = AggJKR::contact_radius_root((per_contact<UNIFORM>(radsum, k) - r) *
+                                                 per_contact<UNIFORM>(delta0_inv, k));
     const double rate = -vdot[k] * rinv;    // d(delta)/dt
-    const double fdamp = AggJKR::damping_force(damp_a0[k], x, rate);
-    xr[k] = x;
-    fpair[k] = (AggJKR::elastic_force(Fc[k], x) + fdamp) * rinv;
+    const double fdamp = AggJKR::damping_force(per_contact<UNIFORM>(damp_a0, k), y, rate);
+    xr[k] = y * y;
+    fpair[k] = (AggJKR::elastic_force(per_contact<UNIFORM>(Fc, k), y) + fdamp) * rinv;
     power[k] = fdamp * rate;
   }
+}
+
+#define AGGJKR_CONTACT_FORCES_ARGS                                                         \
+  int n, const double *__restrict rsq, const double *__restrict radsum,                    \
+      const double *__restrict vdot, const double *__restrict delta0_inv,                  \
+      const double *__restrict Fc, const double *__restrict damp_a0, double *__restrict xr, \
+      double *__restrict fpair, double *__restrict power
+AGGJKR_SIMD_CLONES static void contact_forces(AGGJKR_CONTACT_FORCES_ARGS)
+{
+  contact_forces_body<false>(n, rsq, radsum, vdot, delta0_inv, Fc, damp_a0, xr, fpair, power);
+}
+AGGJKR_SIMD_CLONES static void contact_forces_uniform(AGGJKR_CONTACT_FORCES_ARGS)
+{
+  contact_forces_body<true>(n, rsq, radsum, vdot, delta0_inv, Fc, damp_a0, xr, fpair, power);
 }
 
 static const char HISTORY_ID[] = "NEIGH_HISTORY_AGGJKR";
@@ -93,6 +124,7 @@ PairAggJKR::PairAggJKR(LAMMPS *lmp) : Pair(lmp)
   estar = gamma_ij = damping_ij = nullptr;
   explicit_coeff = fixed_flag = nullptr;
   fixed_contact = nullptr;
+  uniform_type = 0;
   type_rmin = type_rmax = type_mmin = nullptr;
   adapting = false;
   known_natoms = 0;
@@ -504,7 +536,18 @@ double PairAggJKR::init_one(int i, int j)
     cut = type_rmax[i] + type_rmax[j] - c.delta_c;
   }
   // the last pair Pair::init() visits: all type pairs are mixed by now
-  if (i == atom->ntypes && j == atom->ntypes) check_timestep();
+  if (i == atom->ntypes && j == atom->ntypes) {
+    check_timestep();
+    // one type has grains, all of one radius: the force loop's fast path
+    int present_types = 0;
+    uniform_type = 0;
+    for (int t = 1; t <= atom->ntypes; t++)
+      if (type_rmax[t] > 0.0) {
+        present_types++;
+        uniform_type = t;
+      }
+    if (present_types != 1 || !fixed_flag[uniform_type][uniform_type]) uniform_type = 0;
+  }
   return cut;
 }
 
@@ -550,18 +593,32 @@ void PairAggJKR::compute(int eflag, int vflag)
 /* ----------------------------------------------------------------------
    the contacts of neighbor-list entries iifrom..iito-1: forces into f,
    the step's counts into tally; thr is the thread's data for the /omp
-   style (nullptr here)
+   style (nullptr here). Instantiated for the common case of one kind of
+   contact (UNIFORM: one grain type of one radius), whose batch carries no
+   per-contact constants, and for newton on and off.
 ------------------------------------------------------------------------- */
 
 void PairAggJKR::contact_loop(int iifrom, int iito, double **f, ContactBatch &b, int eflag,
                               Tally &tally, void *thr)
+{
+  if (force->newton_pair) {
+    if (uniform_type) contact_loop_t<true, true>(iifrom, iito, f, b, eflag, tally, thr);
+    else contact_loop_t<false, true>(iifrom, iito, f, b, eflag, tally, thr);
+  } else {
+    if (uniform_type) contact_loop_t<true, false>(iifrom, iito, f, b, eflag, tally, thr);
+    else contact_loop_t<false, false>(iifrom, iito, f, b, eflag, tally, thr);
+  }
+}
+
+template <bool UNIFORM, bool NEWTON>
+void PairAggJKR::contact_loop_t(int iifrom, int iito, double **f, ContactBatch &b, int eflag,
+                                Tally &tally, void *thr)
 {
   double **x = atom->x;
   double **v = atom->v;
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
 
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
@@ -571,6 +628,21 @@ void PairAggJKR::contact_loop(int iifrom, int iito, double **f, ContactBatch &b,
   const double ebreak = AggJKR::break_energy_ratio();
   const double *special_lj = force->special_lj;
   b.n = 0;
+
+  // one kind of contact: its constants once, in element 0 of the batch's
+  // per-contact arrays (which contact_forces_uniform reads)
+  Contact cu{};
+  double radsum_u = 0.0, rbreaksq_u = 0.0;
+  if (UNIFORM) {
+    cu = fixed_contact[uniform_type][uniform_type];
+    radsum_u = 2.0 * type_rmax[uniform_type];
+    rbreaksq_u = (radsum_u - cu.delta_c) * (radsum_u - cu.delta_c);
+    b.radsum[0] = radsum_u;
+    b.delta0_inv[0] = cu.delta0_inv;
+    b.Fc[0] = cu.Fc;
+    b.damp_a0[0] = cu.damping * cu.a0;
+    b.energy_scale[0] = cu.Fc * cu.delta0;
+  }
 
   // pass 1 (branchy, scalar): contact state and geometry; contacts that
   // exist go to the batch, which is evaluated in vectorised chunks
@@ -596,9 +668,9 @@ void PairAggJKR::contact_loop(int iifrom, int iito, double **f, ContactBatch &b,
       const double dy = yi - x[j][1];
       const double dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
-      const double radsum = radi + radius[j];
+      const double radsum = UNIFORM ? radsum_u : radi + radius[j];
       // a pair counts once over all ranks: half on each rank with newton off
-      const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+      const double share = (NEWTON || j < nlocal) ? 1.0 : 0.5;
 
       if (!touch[jj]) {
         if (rsq > radsum * radsum) continue;    // not touched yet: no force
@@ -606,16 +678,31 @@ void PairAggJKR::contact_loop(int iifrom, int iito, double **f, ContactBatch &b,
         tally.formed += share;
       }
 
-      const int jtype = type[j];
-      const Contact c = fixed_flag[itype][jtype] ? fixed_contact[itype][jtype]
-                                                 : pair_contact(itype, jtype, radi, radius[j]);
       // delta < delta_c, i.e. past the tangent point: the contact snaps
-      const double rbreak = radsum - c.delta_c;
-      if (rsq > rbreak * rbreak) {
-        touch[jj] = 0;
-        tally.broken += share;
-        tally.break_energy += share * ebreak * c.Fc * c.delta0;
-        continue;
+      if (UNIFORM) {
+        if (rsq > rbreaksq_u) {
+          touch[jj] = 0;
+          tally.broken += share;
+          tally.break_energy += share * ebreak * cu.Fc * cu.delta0;
+          continue;
+        }
+      } else {
+        const int jtype = type[j];
+        const Contact c = fixed_flag[itype][jtype] ? fixed_contact[itype][jtype]
+                                                   : pair_contact(itype, jtype, radi, radius[j]);
+        const double rbreak = radsum - c.delta_c;
+        if (rsq > rbreak * rbreak) {
+          touch[jj] = 0;
+          tally.broken += share;
+          tally.break_energy += share * ebreak * c.Fc * c.delta0;
+          continue;
+        }
+        const int k = b.n;
+        b.radsum[k] = radsum;
+        b.delta0_inv[k] = c.delta0_inv;
+        b.Fc[k] = c.Fc;
+        b.damp_a0[k] = c.damping * c.a0;
+        b.energy_scale[k] = c.Fc * c.delta0;
       }
 
       const int k = b.n++;
@@ -625,17 +712,12 @@ void PairAggJKR::contact_loop(int iifrom, int iito, double **f, ContactBatch &b,
       b.dy[k] = dy;
       b.dz[k] = dz;
       b.rsq[k] = rsq;
-      b.radsum[k] = radsum;
       b.vdot[k] = (vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz;
-      b.share[k] = share;
-      b.delta0_inv[k] = c.delta0_inv;
-      b.Fc[k] = c.Fc;
-      b.damp_a0[k] = c.damping * c.a0;
-      b.energy_scale[k] = c.Fc * c.delta0;
-      if (b.n == ContactBatch::SIZE) evaluate_batch(b, f, eflag, tally, thr);
+      if (!NEWTON) b.share[k] = share;
+      if (b.n == ContactBatch::SIZE) evaluate_batch<UNIFORM, NEWTON>(b, f, eflag, tally, thr);
     }
   }
-  evaluate_batch(b, f, eflag, tally, thr);
+  evaluate_batch<UNIFORM, NEWTON>(b, f, eflag, tally, thr);
 }
 
 /* ----------------------------------------------------------------------
@@ -662,36 +744,55 @@ void PairAggJKR::finish_step(const Tally &tally)
    pass 2 (vectorised): contact radii of the batch; pass 3: forces
 ------------------------------------------------------------------------- */
 
+template <bool UNIFORM, bool NEWTON>
 void PairAggJKR::evaluate_batch(ContactBatch &b, double **f, int eflag, Tally &tally, void *thr)
 {
   const int n = b.n;
   if (n == 0) return;
-  contact_forces(n, b.rsq, b.radsum, b.vdot, b.delta0_inv, b.Fc, b.damp_a0, b.xr, b.fpair,
-                 b.power);
+  (UNIFORM ? contact_forces_uniform : contact_forces)(n, b.rsq, b.radsum, b.vdot, b.delta0_inv,
+                                                      b.Fc, b.damp_a0, b.xr, b.fpair, b.power);
 
-  // pass 3: scatter the forces, tally
+  // pass 3: scatter the forces, tally. The batch runs through i in order
+  // (a half list): i's force is summed here and stored once per i.
   const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
+  int icur = b.i[0];
+  double fxi = 0.0, fyi = 0.0, fzi = 0.0;
   for (int k = 0; k < n; k++) {
     const int i = b.i[k], j = b.j[k];
+    if (i != icur) {
+      f[icur][0] += fxi;
+      f[icur][1] += fyi;
+      f[icur][2] += fzi;
+      fxi = fyi = fzi = 0.0;
+      icur = i;
+    }
     const double fpair = b.fpair[k];
     const double fx = b.dx[k] * fpair, fy = b.dy[k] * fpair, fz = b.dz[k] * fpair;
-    f[i][0] += fx;
-    f[i][1] += fy;
-    f[i][2] += fz;
-    if (newton_pair || j < nlocal) {
+    fxi += fx;
+    fyi += fy;
+    fzi += fz;
+    if (NEWTON || j < nlocal) {
       f[j][0] -= fx;
       f[j][1] -= fy;
       f[j][2] -= fz;
     }
-    tally.contacts += b.share[k];
-    tally.power += b.share[k] * b.power[k];
+    if (NEWTON) {
+      tally.power += b.power[k];
+    } else {
+      tally.contacts += b.share[k];
+      tally.power += b.share[k] * b.power[k];
+    }
   }
+  f[icur][0] += fxi;
+  f[icur][1] += fyi;
+  f[icur][2] += fzi;
+  if (NEWTON) tally.contacts += n;
   if (evflag) {
     for (int k = 0; k < n; k++) {
-      const double evdwl = eflag ? b.energy_scale[k] * AggJKR::energy_ratio(b.xr[k]) : 0.0;
-      tally_pair(b.i[k], b.j[k], nlocal, newton_pair, evdwl, b.fpair[k], b.dx[k], b.dy[k],
-                 b.dz[k], thr);
+      const double evdwl =
+          eflag ? per_contact<UNIFORM>(b.energy_scale, k) * AggJKR::energy_ratio(b.xr[k]) : 0.0;
+      tally_pair(b.i[k], b.j[k], nlocal, NEWTON, evdwl, b.fpair[k], b.dx[k], b.dy[k], b.dz[k],
+                 thr);
     }
   }
   b.n = 0;

@@ -65,10 +65,11 @@ class PairAggJKR : public Pair {
   AggJKR::Contact **fixed_contact;
   int **fixed_flag;
   double *type_rmin, *type_rmax, *type_mmin;
+  int uniform_type;    // the one grain type, all of one radius, or 0
 
   // contacts gathered for one vectorised evaluation of their radii
   struct ContactBatch {
-    static constexpr int SIZE = 256;
+    static constexpr int SIZE = 64;
     int n;
     int i[SIZE], j[SIZE];
     double dx[SIZE], dy[SIZE], dz[SIZE], rsq[SIZE], radsum[SIZE], vdot[SIZE], share[SIZE];
@@ -91,6 +92,10 @@ class PairAggJKR : public Pair {
   // the /omp style (one batch, force array and tally per thread)
   void contact_loop(int iifrom, int iito, double **f, ContactBatch &, int eflag, Tally &,
                     void *thr);
+  template <bool UNIFORM, bool NEWTON>
+  void contact_loop_t(int iifrom, int iito, double **f, ContactBatch &, int eflag, Tally &,
+                      void *thr);
+  template <bool UNIFORM, bool NEWTON>
   void evaluate_batch(ContactBatch &, double **f, int eflag, Tally &, void *thr);
   void finish_step(const Tally &);
   // energy and virial of one contact: ev_tally here, per thread in /omp

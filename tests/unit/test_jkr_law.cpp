@@ -155,15 +155,31 @@ TEST(JKRLaw, DampingForce)
   EXPECT_NEAR(f.damping, C_D * c.a0 * 2.0, 1e-20);
 }
 
-TEST(JKRLaw, CubeRootToRoundOff)
+TEST(JKRLaw, InverseCubeRootToRoundOff)
 {
-  // the vectorisable cube root of the closed form, over its whole range of use
+  // the division-free inverse cube root of the closed form, over its whole
+  // range of use (q = 1/36 at the break point, growing as s^(3/2))
   double worst = 0.0;
-  for (double w = 1.0 / 36.0; w < 1e12; w *= 1.0137) {
-    const double ref = std::cbrt(w);
-    worst = std::fmax(worst, std::fabs(cube_root(w) - ref) / ref);
+  for (double q = 1.0 / 36.0; q < 1e12; q *= 1.0137) {
+    const double ref = 1.0 / std::cbrt(q);
+    worst = std::fmax(worst, std::fabs(inverse_cube_root(q) - ref) / ref);
   }
   EXPECT_LT(worst, 1e-15);    // a few ulp
+}
+
+TEST(JKRLaw, ContactRadiusAgainstNewtonSolution)
+{
+  // x = a/a0 from the closed form against Newton's method on
+  // 3y^4 - 2y - s = 0 in long double (an independent solution): 1e-14
+  // relative away from the break point, where da/ddelta is finite
+  double worst = 0.0;
+  for (double s = -0.5; s < 50.0; s += 1e-3) {
+    long double y = std::sqrt((long double) std::fmax(s, 1.0));
+    for (int it = 0; it < 60; it++) y -= (3 * y * y * y * y - 2 * y - s) / (12 * y * y * y - 2);
+    const double x = contact_radius_ratio(s);
+    worst = std::fmax(worst, (double) std::fabs((x - y * y) / (y * y)));
+  }
+  EXPECT_LT(worst, 1e-14);
 }
 
 TEST(JKRLaw, ClampPositive)
