@@ -68,13 +68,18 @@ class PairAggJKR : public Pair {
   int uniform_type;    // the one grain type, all of one radius, or 0
 
   // contacts gathered for one vectorised evaluation of their radii
+  // one per thread in the /omp style, side by side in a vector: the pads
+  // keep one thread's writes (n, the results) off the cache lines of the
+  // next thread's batch
   struct ContactBatch {
     static constexpr int SIZE = 64;
+    char pad_front[64];
     int n;
     int i[SIZE], j[SIZE];
     double dx[SIZE], dy[SIZE], dz[SIZE], rsq[SIZE], radsum[SIZE], vdot[SIZE], share[SIZE];
     double delta0_inv[SIZE], Fc[SIZE], damp_a0[SIZE], energy_scale[SIZE];
     double xr[SIZE], fpair[SIZE], power[SIZE];    // results of the vectorised pass
+    char pad_back[64];
   };
   struct Tally {
     double contacts = 0.0, formed = 0.0, broken = 0.0, power = 0.0, break_energy = 0.0;

@@ -46,7 +46,12 @@ void PairAggJKROMP::compute(int eflag, int vflag)
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
-    contact_loop(ifrom, ito, thr->get_f(), thread_batch[tid], eflag, thread_tally[tid], thr);
+    // the counts in a variable of the thread's own, written to the shared
+    // vector once: adjacent Tally entries share a cache line, and updating
+    // them per contact made two threads no faster than one
+    Tally counts;
+    contact_loop(ifrom, ito, thr->get_f(), thread_batch[tid], eflag, counts, thr);
+    thread_tally[tid] = counts;
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);
   }
