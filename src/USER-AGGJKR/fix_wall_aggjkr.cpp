@@ -352,9 +352,15 @@ void FixWallAggJKR::wall_range(int from, int to, double ztop, double vtop, WallS
   for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit)) continue;
     // bottom: delta = r - (z - zlo), grows as the grain moves down
-    const double fb = wall_force(i, BOTTOM, radius[i] - (x[i][2] - zlo), -v[i][2], sums);
+    const double delta_bottom = radius[i] - (x[i][2] - zlo);
     // top: delta = r - (ztop - z), grows as the grain rises or the wall comes down
-    const double ft = wall_force(i, TOP, radius[i] - (ztop - x[i][2]), v[i][2] - vtop, sums);
+    const double delta_top = radius[i] - (ztop - x[i][2]);
+    // most grains touch neither wall and are not held by one: skipped here
+    // without the calls (wall_force returns 0 for them and changes nothing)
+    if (delta_bottom < 0.0 && delta_top < 0.0 && state[i][BOTTOM] <= 0.5 && state[i][TOP] <= 0.5)
+      continue;
+    const double fb = wall_force(i, BOTTOM, delta_bottom, -v[i][2], sums);
+    const double ft = wall_force(i, TOP, delta_top, v[i][2] - vtop, sums);
     f[i][2] += fb - ft;
     sums.force[BOTTOM] += fb;
     sums.force[TOP] += ft;
