@@ -1,27 +1,53 @@
 #!/bin/bash
 # Single-aggregate compression (paper section 4): build a CPE aggregate,
 # squeeze it between the JKR walls, fit the force law, plot.
-#   examples/single-aggregate/run.sh [R_AGG] [SEED] [NP]     (defaults 16 1 2)
-# Needs the build (./setup.sh build). Writes into examples/single-aggregate/out-rR-sS/.
+#   examples/single-aggregate/run.sh [R_AGG] [SEED] [NP] [TAU]   (defaults 16 1 2 1e-4)
+# TAU = 1e-4 s is the paper's. Extra deck variables go in AGGJKR_DECK_VARS
+# (e.g. "-var dmax 20 -var walltime 11:50:00").
+# Writes into examples/single-aggregate/out-rR-sS-tTAU/. Run again after an
+# interrupted or time-limited job: it carries on from the newest
+# aggregate.restart.STEP there (log.STEP.lammps) and appends to force.csv.
+# Needs the build (./setup.sh build).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 ragg=${1:-16}
 seed=${2:-1}
 np=${3:-2}
+tau=${4:-1e-4}
 bin=${AGGJKR_BIN:-$top/build/bin}
-out="$here/out-r$ragg-s$seed"
+out=${AGGJKR_OUT:-$here/out-r$ragg-s$seed-t$tau}
 mkdir -p "$out" && cd "$out"
-"$bin/aggjkr-build" cpe --r-agg "$ragg" --seed "$seed" --out "cpe$ragg.data"
+if [ -e done ]; then
+  echo "$out: finished already (remove $out/done to run again)"; exit 0
+fi
+newest=$(ls aggregate.restart.* 2>/dev/null | sort -t. -k3 -n | tail -1 || true)
+if [ -n "$newest" ] && [ -s force.csv ]; then
+  start=(-var restart "$newest")
+  # a job killed after its last restart file wrote rows past it: drop them
+  awk -F, -v s="${newest##*.}" 'NR == 1 || /^#/ || $1 <= s' force.csv > force.csv.tmp
+  mv force.csv.tmp force.csv
+  log="log.${newest##*.}.lammps"
+  echo "resuming from $out/$newest"
+else
+  "$bin/aggjkr-build" cpe --r-agg "$ragg" --seed "$seed" --out "cpe$ragg.data"
+  start=(-var data "cpe$ragg.data")
+  log=log.lammps
+fi
 launch=()
 if [ "$np" -gt 1 ]; then
   launch=(mpirun -np "$np" --oversubscribe)
   [ "$(id -u)" -eq 0 ] && launch+=(--allow-run-as-root)
 fi
 OMP_NUM_THREADS=1 stdbuf -o0 "${launch[@]}" "$bin/lmp" -in "$here/in.single-aggregate" \
-  -var data "cpe$ragg.data" -var ragg "$ragg" -var potentials "$top/potentials" \
-  ${AGGJKR_DECK_VARS:-} -log log.lammps | grep -E "^ +[0-9]+ |Loop time|ERROR|WARNING" || true
-grep -q "Loop time" log.lammps || { echo "LAMMPS failed, see $out/log.lammps"; exit 1; }
-PYTHONPATH="$top/build/python" /usr/bin/python3 -m aggjkr plot-single force.csv --r-agg "$ragg" \
+  "${start[@]}" -var ragg "$ragg" -var tau "$tau" -var potentials "$top/potentials" \
+  ${AGGJKR_DECK_VARS:-} -log "$log" | grep -E "^ +[0-9]+ |Loop time|ERROR|WARNING" || true
+grep -q "Total wall time" "$log" || { echo "LAMMPS failed, see $out/$log"; exit 1; }
+if ! grep -q "^finished: delta_wall" "$log"; then
+  grep "^stopped at step" "$log" || true
+  echo "$out: not finished; run this script again to carry on"; exit 0
+fi
+touch done
+PYTHONPATH="$(dirname "$bin")/python" /usr/bin/python3 -m aggjkr plot-single force.csv --r-agg "$ragg" \
   --out force.png
-echo "results in $out: force.csv, force.png, log.lammps"
+echo "results in $out: force.csv, force.png, log*.lammps"
