@@ -27,6 +27,11 @@
 
 #include <cmath>
 #include <cstring>
+#include <thread>
+#include <vector>
+#if defined(__linux__)
+#include <sched.h>
+#endif
 #include <string>
 
 using namespace LAMMPS_NS;
@@ -125,6 +130,7 @@ PairAggJKR::PairAggJKR(LAMMPS *lmp) : Pair(lmp)
   explicit_coeff = fixed_flag = nullptr;
   fixed_contact = nullptr;
   uniform_type = 0;
+  check_cores = false;
   type_rmin = type_rmax = type_mmin = nullptr;
   adapting = false;
   known_natoms = 0;
@@ -213,9 +219,77 @@ void PairAggJKR::allocate()
 
 void PairAggJKR::settings(int narg, char **arg)
 {
-  if (narg != 0)
-    error->all(FLERR, "Illegal pair_style aggjkr command: it takes no arguments, got '{}'",
-               arg[0]);
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "check_cores") == 0) {
+      if (iarg + 2 > narg)
+        error->all(FLERR, "Illegal pair_style aggjkr command: check_cores needs yes or no");
+      check_cores = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
+      iarg += 2;
+    } else {
+      error->all(FLERR,
+                 "Illegal pair_style aggjkr command: unknown keyword '{}' (the one keyword is "
+                 "check_cores yes/no)",
+                 arg[iarg]);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   threads and ranks against the cores they may run on. A rank bound to
+   fewer cores than it has OpenMP threads (mpirun binds each rank to one
+   core by default) runs its threads in turn: always a warning, an error
+   with check_cores yes. With check_cores yes, also ranks x threads per
+   node above the node's online cores.
+------------------------------------------------------------------------- */
+
+static int cores_of_this_process()
+{
+#if defined(__linux__) && defined(CPU_COUNT)
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof(set), &set) == 0) return CPU_COUNT(&set);
+#endif
+  return (int) std::thread::hardware_concurrency();
+}
+
+void PairAggJKR::check_threads_and_cores()
+{
+  const int nthreads = comm->nthreads;
+  const int bound = cores_of_this_process();
+  int short_of_cores = (bound > 0 && nthreads > bound) ? 1 : 0, any = 0;
+  MPI_Allreduce(&short_of_cores, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any) {
+    const std::string msg = fmt::format(
+        "Pair aggjkr: a rank has {} OpenMP threads but may run on only {} core(s) (its CPU "
+        "affinity); its threads take turns. Bind each rank to as many cores as threads (Open "
+        "MPI: mpirun --map-by slot:PE={} or --bind-to none) or lower 'package omp'",
+        nthreads, bound, nthreads);
+    if (check_cores) error->all(FLERR, msg);
+    if (comm->me == 0) error->warning(FLERR, msg);
+  }
+  if (!check_cores) return;
+
+  // ranks on this node: by processor name (MPI-1, also in LAMMPS's MPI stubs)
+  char name[MPI_MAX_PROCESSOR_NAME] = {0};
+  int len = 0;
+  MPI_Get_processor_name(name, &len);
+  std::vector<char> names((size_t) comm->nprocs * MPI_MAX_PROCESSOR_NAME);
+  MPI_Allgather(name, MPI_MAX_PROCESSOR_NAME, MPI_CHAR, names.data(), MPI_MAX_PROCESSOR_NAME,
+                MPI_CHAR, world);
+  int ranks_here = 0;
+  for (int p = 0; p < comm->nprocs; p++)
+    if (strncmp(name, &names[(size_t) p * MPI_MAX_PROCESSOR_NAME], MPI_MAX_PROCESSOR_NAME) == 0)
+      ranks_here++;
+  const int online = (int) std::thread::hardware_concurrency();
+  int over = (online > 0 && ranks_here * nthreads > online) ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &over, 1, MPI_INT, MPI_MAX, world);
+  if (over) {
+    // every rank knows its own node: the one with the largest excess reports
+    error->all(FLERR,
+               "Pair aggjkr (check_cores yes): {} ranks x {} OpenMP threads on node {} need {} "
+               "cores, but it has {}; use fewer ranks per node or fewer threads",
+               ranks_here, nthreads, name, ranks_here * nthreads, online);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -400,6 +474,7 @@ void PairAggJKR::init_style()
                "'comm_modify vel yes' to the input");
 
   AggJKRCompat::request_half_history_list(neighbor, this, instance_me);
+  check_threads_and_cores();
 #if !AGGJKR_MODERN_LAMMPS
   // 29Sep2021's fix NEIGH_HISTORY clears the special bits of the neighbor
   // list, so a bonded pair that special_bonds keeps in the list (lj 0 but

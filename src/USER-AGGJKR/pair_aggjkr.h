@@ -66,6 +66,7 @@ class PairAggJKR : public Pair {
   int **fixed_flag;
   double *type_rmin, *type_rmax, *type_mmin;
   int uniform_type;    // the one grain type, all of one radius, or 0
+  bool check_cores;    // pair_style keyword: too many threads is an error
 
   // contacts gathered for one vectorised evaluation of their radii
   // one per thread in the /omp style, side by side in a vector: the pads
@@ -125,6 +126,7 @@ class PairAggJKR : public Pair {
   void read_material_file(const std::string &, int, char **, Material *, int *);
   AggJKR::Contact pair_contact(int, int, double, double) const;
   void check_timestep();
+  void check_threads_and_cores();
   void check_radii_within_cutoff();
   int find_touch(int, int) const;
 };

@@ -148,6 +148,14 @@ def test_make_route_builds_and_runs(lammps_copy, tmp_path):
         forces.append(float(res.stdout.split("FORCE ")[1].split()[0]))
     assert forces[0] != 0.0
     assert forces[0] == pytest.approx(forces[1], rel=1e-12)
+    # this build has no OPENMP package: no /omp styles, and -sf omp is
+    # LAMMPS's error, not a silent run with the plain styles
+    assert "aggjkr/omp" not in out
+    w = tmp_path / os.path.basename(lmp_make)
+    res = subprocess.run([lmp_make, "-nocite", "-sf", "omp", "-in", "in.deck"], cwd=w,
+                         capture_output=True, text=True)
+    assert res.returncode != 0
+    assert "Using suffix omp without OPENMP package installed" in res.stdout + res.stderr
 
 
 def test_cmake_in_tree_route(lammps_copy, tmp_path):

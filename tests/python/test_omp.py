@@ -83,3 +83,55 @@ def test_threads_match_plain_styles(tmp_path, pile10, ranks):
     fs, fo = plain["end"][:, 4:7], omp["end"][:, 4:7]
     assert np.abs(fo - fs).max() <= 1e-8 * np.abs(fs).max()
     np.testing.assert_allclose(omp["walls"], plain["walls"], rtol=1e-8)
+
+
+CORES_DECK = """
+units si
+atom_style sphere
+region b block -1e-6 1e-6 -1e-6 1e-6 -1e-6 1e-6
+create_box 1 b
+create_atoms 1 single 0 0 0
+set type 1 diameter 2e-7 density 1000
+comm_modify vel yes
+neighbor 2e-8 bin
+pair_style aggjkr {keywords}
+pair_coeff * * {ice} ice
+timestep 1e-11
+run 0 post no
+"""
+
+
+def run_cores(tmp_path, threads, keywords="", ranks=1):
+    (tmp_path / "in.cores").write_text(CORES_DECK.format(keywords=keywords, ice=ICE_FILE))
+    cmd = ["stdbuf", "-o0", LMP, "-nocite", "-log", "none", "-in", "in.cores",
+           "-sf", "omp", "-pk", "omp", str(threads)]
+    if ranks > 1:
+        cmd = [MPIRUN, "-np", str(ranks), "--allow-run-as-root", "--oversubscribe",
+               "--bind-to", "none"] + cmd
+    res = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True)
+    return res.returncode, res.stdout + res.stderr
+
+
+def test_more_threads_than_cores(tmp_path):
+    """A rank with more threads than the cores it may run on: a warning,
+    and with check_cores yes an error that says what to do."""
+    more = len(os.sched_getaffinity(0)) + 1
+    rc, out = run_cores(tmp_path, more)
+    assert rc == 0, out
+    assert f"a rank has {more} OpenMP threads but may run on only" in out
+    rc, out = run_cores(tmp_path, more, "check_cores yes")
+    assert rc != 0 and "ERROR: Pair aggjkr: a rank has" in out and "--bind-to none" in out
+    # as many threads as cores: nothing to say
+    rc, out = run_cores(tmp_path, len(os.sched_getaffinity(0)), "check_cores yes")
+    assert rc == 0 and "OpenMP threads but" not in out, out
+
+
+def test_ranks_times_threads_above_the_node(tmp_path):
+    """check_cores yes: 2 ranks of as many threads as the node has cores
+    ask for twice the node."""
+    cores = os.cpu_count()
+    rc, out = run_cores(tmp_path, cores, "check_cores yes", ranks=2)
+    assert rc != 0
+    assert f"2 ranks x {cores} OpenMP threads on node" in out and f"it has {cores}" in out
+    rc, out = run_cores(tmp_path, cores, "check_cores bogus")
+    assert rc != 0 and "check_cores" in out
