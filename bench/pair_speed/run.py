@@ -1,33 +1,53 @@
 #!/usr/bin/env python3
 """Speed of pair aggjkr against LAMMPS's pair granular (jkr + viscoelastic
 damping, no tangential force) on the same deck: one CPE ice aggregate of
-r_agg = 32 r (16384 grains), 1000 steps, 1 MPI rank, 1 OpenMP thread.
+r_agg = 32 r (16384 grains), 1 MPI rank, 1 OpenMP thread.
 
-    /usr/bin/python3 bench/pair_speed/run.py [--lmp build/bin/lmp] [--steps 1000]
+    /usr/bin/python3 bench/pair_speed/run.py [--lmp build/bin/lmp] [--steps 2000] [--reps 3]
+        [--sort-off] [--perf]
 
-Prints the time per atom-step of each style, their ratio, and memory per
-grain (LAMMPS's own estimate and the process's peak RSS).
+The two styles run in turn, --reps times each; the medians are reported:
+time per atom-step, the ratio, time per contact, and memory per grain
+(LAMMPS's own estimate and the process's peak RSS). --sort-off adds
+aggjkr runs without LAMMPS's spatial atom sorting (atom_modify sort 0),
+to see what the memory order of the atoms is worth. --perf records one
+more aggjkr run with 'perf record' and splits the time into the parts of
+the force loop (pass 1: contact state and geometry; pass 2: the
+vectorised contact law; pass 3: the force scatter) and the rest.
 """
 import argparse
 import os
 import re
 import resource
+import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+# perf symbol -> part of the step (first match wins)
+PARTS = (("pass 1 (state, geometry)", ("contact_loop",)),
+         ("pass 2 (contact law)", ("contact_forces",)),
+         ("pass 3 (scatter, tally)", ("evaluate_batch",)),
+         ("fix nve", ("FixNVE",)),
+         ("neighbor lists, history", ("NPair", "NBin", "Neighbor::", "FixNeighHistory")),
+         ("pair granular", ("PairGranular", "GranularModel", "GranSub")))
 
 
-def run(lmp, style, data, steps, tangential, workdir):
+def command(lmp, style, data, steps, tangential, sort):
+    return [lmp, "-nocite", "-log", "none", "-in", os.path.join(HERE, "in.pair_speed"),
+            "-var", "style", style, "-var", "data", data, "-var", "steps", str(steps),
+            "-var", "tangential", tangential, "-var", "sort", str(sort),
+            "-var", "potentials", os.path.join(ROOT, "potentials")]
+
+
+def run(lmp, style, data, steps, tangential, workdir, sort=1000):
     before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    cmd = [lmp, "-nocite", "-log", "none", "-in", os.path.join(HERE, "in.pair_speed"),
-           "-var", "style", style, "-var", "data", data, "-var", "steps", str(steps),
-           "-var", "tangential", tangential,
-           "-var", "potentials", os.path.join(ROOT, "potentials")]
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    res = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=workdir)
+    res = subprocess.run(command(lmp, style, data, steps, tangential, sort),
+                         capture_output=True, text=True, env=env, cwd=workdir)
     if res.returncode != 0:
         sys.exit(f"{style} run failed:\n{res.stdout[-3000:]}\n{res.stderr[-2000:]}")
     peak_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
@@ -36,42 +56,87 @@ def run(lmp, style, data, steps, tangential, workdir):
     mem = re.search(r"Per MPI rank memory allocation \(min/avg/max\) = ([0-9.]+)", res.stdout)
     pair = re.search(r"^Pair\s+\|\s+([0-9.eE+-]+)", res.stdout, re.M)
     seconds, nsteps, natoms = float(loop.group(1)), int(loop.group(2)), int(loop.group(3))
-    return dict(us=seconds / (nsteps * natoms) * 1e6, pair_us=float(pair.group(1)) /
-                (nsteps * natoms) * 1e6, natoms=natoms, lammps_mb=float(mem.group(1)),
-                rss_kb=max(peak_kb, before))
+    out = dict(us=seconds / (nsteps * natoms) * 1e6,
+               pair_us=float(pair.group(1)) / (nsteps * natoms) * 1e6, pair_s=float(pair.group(1)),
+               natoms=natoms, nsteps=nsteps, lammps_mb=float(mem.group(1)),
+               rss_kb=max(peak_kb, before))
+    if style == "aggjkr":
+        # contacts: the last column of the thermo rows, averaged
+        rows = re.findall(r"^\s+\d+\s+\S+\s+\S+\s+(\d+)\s*$", res.stdout, re.M)
+        out["contacts"] = sum(float(r) for r in rows) / len(rows)
+    return out
+
+
+def median_of(runs):
+    keys = runs[0].keys()
+    return {k: statistics.median(r[k] for r in runs) for k in keys}
+
+
+def perf_breakdown(lmp, data, steps, tangential, workdir):
+    if not shutil.which("perf"):
+        print("--perf: no perf on PATH")
+        return
+    rec = os.path.join(workdir, "perf.data")
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    subprocess.run(["perf", "record", "-q", "-o", rec] +
+                   command(lmp, "aggjkr", data, steps, tangential, 1000),
+                   capture_output=True, env=env, cwd=workdir, check=True)
+    rep = subprocess.run(["perf", "report", "-i", rec, "--no-children", "--stdio",
+                          "--comm", "lmp"], capture_output=True, text=True).stdout
+    shares = {}
+    for m in re.finditer(r"^\s+([0-9.]+)%\s+.*?\[.\]\s+(.*)$", rep, re.M):
+        pct, sym = float(m.group(1)), m.group(2)
+        part = next((name for name, keys in PARTS if any(k in sym for k in keys)), "rest")
+        shares[part] = shares.get(part, 0.0) + pct
+    print("perf, share of the aggjkr run's samples:")
+    for name, _ in PARTS + (("rest", ()),):
+        if name in shares:
+            print(f"  {name:28s} {shares[name]:5.1f}%")
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--lmp", default=os.path.join(ROOT, "build", "bin", "lmp"))
     ap.add_argument("--build", default=None, help="aggjkr-build (default: next to lmp)")
-    ap.add_argument("--steps", type=int, default=1000)
+    ap.add_argument("--steps", type=int, default=2000)
+    ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--sort-off", action="store_true")
+    ap.add_argument("--perf", action="store_true")
     args = ap.parse_args()
     args.lmp = os.path.abspath(args.lmp)
-    builder = args.build or os.path.join(os.path.dirname(os.path.realpath(args.lmp)), "..",
-                                         "bin", "aggjkr-build")
-    if not os.path.exists(builder):
-        builder = os.path.join(os.path.dirname(args.lmp), "aggjkr-build")
+    builder = args.build or os.path.join(os.path.dirname(args.lmp), "aggjkr-build")
     version = subprocess.run([args.lmp, "-h"], capture_output=True, text=True).stdout
     version = re.search(r"Large-scale Atomic/Molecular Massively Parallel Simulator - (.*)",
                         version).group(1).strip()
     # 29Sep2021's linear_nohistory aborts ("Neighbor history overflow")
     tangential = "linear_history 0 0 0" if "2021" in version else "linear_nohistory 0 0"
+    variants = [("granular", 1000), ("aggjkr", 1000)] + ([("aggjkr", 0)] if args.sort_off else [])
     with tempfile.TemporaryDirectory() as tmp:
         data = os.path.join(tmp, "cpe32.data")
         subprocess.run([builder, "cpe", "--r-agg", "32", "--seed", "1", "--out", data],
                        check=True, capture_output=True)
-        res = {s: run(args.lmp, s, data, args.steps, tangential, tmp)
-               for s in ("granular", "aggjkr")}
-    n = res["aggjkr"]["natoms"]
-    print(f"LAMMPS {version}; {n} grains, {args.steps} steps, 1 rank, 1 thread")
-    print(f"{'style':10s} {'us/atom-step':>13s} {'pair us/atom-step':>18s} "
+        runs = {v: [] for v in variants}
+        for _ in range(args.reps):
+            for style, sort in variants:
+                runs[(style, sort)].append(run(args.lmp, style, data, args.steps, tangential,
+                                               tmp, sort))
+        res = {v: median_of(r) for v, r in runs.items()}
+        if args.perf:
+            perf_breakdown(args.lmp, data, args.steps, tangential, tmp)
+    g, a = res[("granular", 1000)], res[("aggjkr", 1000)]
+    n = a["natoms"]
+    print(f"LAMMPS {version}; {n} grains, {args.steps} steps, 1 rank, 1 thread, "
+          f"medians of {args.reps} interleaved runs")
+    print(f"{'style':18s} {'us/atom-step':>13s} {'pair us/atom-step':>18s} "
           f"{'LAMMPS MB':>10s} {'bytes/grain':>12s} {'peak RSS MB':>12s}")
-    for s, r in res.items():
-        print(f"{s:10s} {r['us']:13.4f} {r['pair_us']:18.4f} {r['lammps_mb']:10.2f} "
+    for (style, sort), r in res.items():
+        label = style + ("" if sort else " (sort off)")
+        print(f"{label:18s} {r['us']:13.4f} {r['pair_us']:18.4f} {r['lammps_mb']:10.2f} "
               f"{r['lammps_mb'] * 1048576 / n:12.0f} {r['rss_kb'] / 1024:12.1f}")
-    print(f"speed-up aggjkr over granular: {res['granular']['us'] / res['aggjkr']['us']:.2f}x "
-          f"(pair only: {res['granular']['pair_us'] / res['aggjkr']['pair_us']:.2f}x)")
+    print(f"speed-up aggjkr over granular: {g['us'] / a['us']:.2f}x "
+          f"(pair only: {g['pair_us'] / a['pair_us']:.2f}x)")
+    print(f"aggjkr: {a['contacts']:.0f} contacts per step, "
+          f"{a['pair_s'] / (a['contacts'] * a['nsteps']) * 1e9:.2f} ns of pair time per contact")
 
 
 if __name__ == "__main__":
