@@ -319,3 +319,63 @@ def test_fit_reports_no_plateau_when_the_curve_keeps_rising():
     # a plateau followed by a steep final rise (a spike) is not a plateau at the end
     spiky = np.where(d > 1.2e-6, flat + 3.0 * (d - 1.2e-6) * 4, flat)
     assert np.isnan(fit.fit_aggregate_force(d, spiky, r_agg).values["F_max"])
+
+
+def _write_run(path, k, Fmax, r_agg, d_end, bottom_factor=1.0, seed=0):
+    d = np.linspace(0, d_end, 400)
+    rng = np.random.default_rng(seed)
+    F = model.aggregate_force(d, r_agg, k=k, Fmax=Fmax) * (1 + 0.01 * rng.standard_normal(d.size))
+    with open(path, "w") as f:
+        f.write("step,time,delta_wall,F_top,F_bottom,Z_agg,grains\n")
+        for n, (x, y) in enumerate(zip(d, F)):
+            f.write(f"{n},0,{x},{y},{bottom_factor * y},{8.4 - 1e5 * x},16384\n")
+
+
+def test_section4_table_and_scaling_figure(tmp_path):
+    """Runs drawn from the section-4 law with known k and F_max (1% noise):
+    the fits return them, the means and sds are numpy's, a run that ends on
+    its linear branch shows no F_max, and the figure draws the paper's laws."""
+    from aggjkr import section4
+    truth = {(16, 1): (2.4, 1.3e-6), (16, 2): (2.8, 1.1e-6), (32, 1): (5.5, 5.0e-6),
+             (32, 2): (5.1, 4.6e-6)}
+    paths = []
+    for (ra, seed), (k, F) in truth.items():
+        p = tmp_path / f"r{ra}-s{seed}.csv"
+        _write_run(p, k, F, ra * r, 1.5e-6 if ra == 16 else 2e-6, bottom_factor=0.98, seed=seed)
+        paths.append(str(p))
+    # r = 32 r, seed 3: stops at 0.9 um, below delta_crit = 1.15 um
+    p = tmp_path / "r32-s3.csv"
+    _write_run(p, 5.3, 5e-6, 32 * r, 0.9e-6, seed=3)
+    paths.append(str(p))
+    runs = [section4.summarize(p) for p in paths]
+    by = {(x.r_agg_r, x.seed): x for x in runs}
+    for key, (k, F) in truth.items():
+        assert by[key].k == pytest.approx(k, rel=0.02)
+        assert by[key].F_max == pytest.approx(F, rel=0.02)
+        assert by[key].top_bottom == pytest.approx(0.02, abs=1e-3)
+        assert by[key].Z_start == pytest.approx(8.4)
+    assert np.isnan(by[(32, 3)].F_max) and by[(32, 3)].k == pytest.approx(5.3, rel=0.02)
+    text = section4.table(runs)
+    assert "not reached by 0.9 um" in text
+    ks = [by[(32, s)].k for s in (1, 2, 3)]
+    assert f"| 32 r | mean ± sd of 3 | {np.mean(ks):.3g} ± {np.std(ks, ddof=1):.2g} |" in text
+    Fs = [by[(32, s)].F_max for s in (1, 2)]
+    assert f"{np.mean(Fs) * 1e6:.3g} ± {np.std(Fs, ddof=1) * 1e6:.2g} (2 with a plateau)" in text
+    fig = section4.scaling_figure(str(tmp_path / "s4.png"), runs)
+    x, y = fig.series["mean (k)"]
+    np.testing.assert_allclose(x, [16, 32])
+    np.testing.assert_allclose(y[1], np.mean(ks))
+    x, y = fig.series["paper: 5 µN $\\times\\ (r_{\\rm agg}/32r)^2$"]
+    np.testing.assert_allclose(y, 5.0 * (x / 32) ** 2, rtol=1e-12)
+    with pytest.raises(ValueError, match="r_agg and seed"):
+        section4.name_of(str(tmp_path / "force.csv"))
+
+
+def test_section4_refuses_a_csv_without_the_columns(tmp_path):
+    p = tmp_path / "r16-s1.csv"
+    p.write_text("time,delta_wall,F_top\n0,0,0\n1,1e-7,1e-7\n")
+    res = subprocess.run(["/usr/bin/python3", "-m", "aggjkr", "section4", str(p), "--out",
+                          str(tmp_path / "x.png")], capture_output=True, text=True)
+    assert res.returncode == 1
+    assert "missing columns ['F_bottom', 'Z_agg']" in res.stderr
+    assert not (tmp_path / "x.png").exists()

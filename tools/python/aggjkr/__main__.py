@@ -10,6 +10,9 @@
                                     a constant-speed one (v_wall)
   pile-report DIR --r-agg N --out OUTDIR   the paper's figure set and a summary
                                     table from a run of examples/pile-compression
+  section4 CSV... --out PNG         fits of single-aggregate runs named rR-sS
+                                    (e.g. r32-s1.csv): a table per run and per
+                                    r_agg, and the r_agg scaling figure
 
 CSV is what examples/single-aggregate writes (delta_wall, F_top, F_bottom,
 Z_agg); --r-agg is in grain radii (0.1 um).
@@ -19,7 +22,7 @@ import sys
 
 import numpy as np
 
-from . import fit, model, plots, readers
+from . import fit, model, plots, readers, section4
 
 
 def main(argv=None):
@@ -45,13 +48,16 @@ def main(argv=None):
     g.add_argument("--tau", type=float, default=None, help="exp squeeze time scale (s)")
     s.add_argument("--n-agg", type=int, default=200, help="aggregates in the pile (for --tau)")
     s.add_argument("--box", type=float, default=12.0, help="box side in r_agg (for --tau)")
+    s = sub.add_parser("section4")
+    s.add_argument("csv", nargs="+")
+    s.add_argument("--out", required=True)
     s = sub.add_parser("pile-report")
     s.add_argument("dir")
     s.add_argument("--r-agg", type=float, required=True)
     s.add_argument("--out", required=True)
     a = ap.parse_args(argv)
     r = model.DEFAULT.r
-    r_agg = a.r_agg * r
+    r_agg = a.r_agg * r if hasattr(a, "r_agg") else None
     try:
         if a.cmd in ("fit-single", "plot-single"):
             d = readers.read_csv(a.csv, required=("delta_wall", "F_top"))
@@ -86,6 +92,10 @@ def main(argv=None):
             from . import pile_report
             for path in pile_report.report(a.dir, a.r_agg, a.out).values():
                 print(f"wrote {path}")
+        elif a.cmd == "section4":
+            runs = [section4.summarize(path) for path in a.csv]
+            print(section4.table(runs))
+            print(f"wrote {section4.scaling_figure(a.out, runs)}")
     except (readers.FormatError, ValueError, OSError) as e:
         print(f"aggjkr: error: {e}", file=sys.stderr)
         return 1

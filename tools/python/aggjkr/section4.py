@@ -1,0 +1,132 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
+"""The paper's section-4 set from the force.csv files of
+examples/single-aggregate: the fit of each run, means and spreads per
+r_agg, and the scaling figure (k_agg ~ r_agg, F_max ~ r_agg^2, Y_agg
+independent of r_agg) against the paper's laws."""
+import os
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import fit, model, plots, readers
+
+# run names carry r_agg in grain radii and the seed: r32-s1.csv, out-r32-s1-t1e-4/force.csv
+RUN_NAME = re.compile(r"r(\d+)-s(\d+)")
+
+
+@dataclass
+class Run:
+    path: str
+    r_agg_r: int          # aggregate radius in grain radii
+    seed: int
+    k: float              # N/m, with its 1-sigma fit error
+    k_err: float
+    F_max: float          # N; nan where the run shows no plateau
+    F_max_err: float
+    Y: float              # Pa
+    Z_start: float
+    Z_end: float
+    delta_end: float      # m, the last delta_wall of the run
+    top_bottom: float     # sum(F_top - F_bottom) / sum(F_top) beyond delta_off
+
+
+def name_of(path):
+    """(r_agg in grain radii, seed) from a run's file or folder name."""
+    m = RUN_NAME.search(os.path.basename(path)) or RUN_NAME.search(path)
+    if not m:
+        raise ValueError(f"{path}: the name does not say r_agg and seed (like r32-s1.csv)")
+    return int(m.group(1)), int(m.group(2))
+
+
+def summarize(path, params=None):
+    p = params or model.DEFAULT
+    r_agg_r, seed = name_of(path)
+    d = readers.read_csv(path, required=("delta_wall", "F_top", "F_bottom", "Z_agg"))
+    res = fit.fit_aggregate_force(d["delta_wall"], d["F_top"], r_agg_r * p.r, params=p)
+    beyond = d["delta_wall"] > p.delta_off_r * p.r
+    top = np.sum(d["F_top"][beyond])
+    return Run(path, r_agg_r, seed, res.values["k_agg"], res.errors["k_agg"],
+               res.values["F_max"], res.errors["F_max"], res.values["Y_agg"],
+               float(d["Z_agg"][0]), float(d["Z_agg"][-1]), float(d["delta_wall"][-1]),
+               float(np.sum(d["F_top"][beyond] - d["F_bottom"][beyond]) / top)
+               if top != 0 else float("nan"))
+
+
+def mean_sd(values):
+    v = np.asarray([x for x in values if np.isfinite(x)], dtype=float)
+    if v.size == 0:
+        return float("nan"), float("nan"), 0
+    return float(v.mean()), float(v.std(ddof=1)) if v.size > 1 else float("nan"), int(v.size)
+
+
+def _pm(mean, sd, scale=1.0):
+    if not np.isfinite(mean):
+        return "-"
+    return f"{mean * scale:.3g}" + (f" ± {sd * scale:.2g}" if np.isfinite(sd) else "")
+
+
+def table(runs, params=None):
+    """Markdown: one row per run, then mean ± sd per r_agg against the paper."""
+    p = params or model.DEFAULT
+    lines = ["| r_agg | seed | k_agg (N/m) | F_max (uN) | Y_agg (MPa) | <Z_agg> start -> end "
+             "| (F_top - F_bottom) / F_top |", "|---|---|---|---|---|---|---|"]
+    for r in sorted(runs, key=lambda r: (r.r_agg_r, r.seed)):
+        F = (f"{r.F_max * 1e6:.3g} ± {r.F_max_err * 1e6:.2g}" if np.isfinite(r.F_max)
+             else f"not reached by {r.delta_end * 1e6:.2g} um")
+        lines.append(f"| {r.r_agg_r} r | {r.seed} | {r.k:.3g} ± {r.k_err:.2g} | {F} | "
+                     f"{r.Y / 1e6:.3g} | {r.Z_start:.2f} -> {r.Z_end:.2f} | "
+                     f"{100 * r.top_bottom:+.1f}% |")
+    for ra in sorted({r.r_agg_r for r in runs}):
+        group = [r for r in runs if r.r_agg_r == ra]
+        R = ra * p.r
+        k, ks, n = mean_sd(r.k for r in group)
+        F, Fs, nF = mean_sd(r.F_max for r in group)
+        Y, Ys, _ = mean_sd(r.Y for r in group)
+        lines.append(f"| {ra} r | mean ± sd of {n} | {_pm(k, ks)} | "
+                     f"{_pm(F, Fs, 1e6)} ({nF} with a plateau) | {_pm(Y, Ys, 1e-6)} | | |")
+        lines.append(f"| {ra} r | paper's law | {model.k_agg(R, p):.3g} | "
+                     f"{model.F_max(R, p) * 1e6:.3g} | 1.0 | | |")
+    return "\n".join(lines)
+
+
+def scaling_figure(out, runs, params=None):
+    """k_agg, F_max and Y_agg against r_agg, log-log: each run, the mean
+    and sd per r_agg, and the paper's laws."""
+    import matplotlib.pyplot as plt
+    from matplotlib.ticker import FormatStrFormatter, NullFormatter
+    p = params or model.DEFAULT
+    if not runs:
+        raise ValueError("scaling_figure: no runs")
+    sizes = sorted({r.r_agg_r for r in runs})
+    grid = np.geomspace(min(sizes) / 1.3, max(sizes) * 1.3, 50)
+    panels = (("k", r"$k_{\rm agg}$ (N/m)", 1.0, lambda R: model.k_agg(R, p),
+               r"paper: 5 N/m $\times\ r_{\rm agg}/32r$"),
+              ("F_max", r"$F_{\rm max}$ (µN)", 1e6, lambda R: model.F_max(R, p),
+               r"paper: 5 µN $\times\ (r_{\rm agg}/32r)^2$"),
+              ("Y", r"$Y_{\rm agg}$ (MPa)", 1e-6, lambda R: np.full_like(R, 1e6),
+               "paper: 1.0 MPa"))
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.6))
+    for ax, (attr, ylabel, unit, law, law_label) in zip(axes, panels):
+        x = np.array([r.r_agg_r for r in runs], dtype=float)
+        y = np.array([getattr(r, attr) for r in runs]) * unit
+        ok = np.isfinite(y)
+        ax.plot(x[ok], y[ok], "o", ms=4, alpha=0.5, label=f"runs ({attr})")
+        means = [mean_sd(getattr(r, attr) for r in runs if r.r_agg_r == s) for s in sizes]
+        ms = np.array([m[0] for m in means]) * unit
+        sd = np.nan_to_num(np.array([m[1] for m in means]) * unit)
+        ax.errorbar(sizes, ms, yerr=sd, fmt="s", color="k", capsize=3)
+        ax.plot(sizes, ms, "s", color="k", label=f"mean ({attr})")
+        ax.plot(grid, law(grid * p.r) * unit, "k--", lw=1, label=law_label)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xticks(sizes)
+        ax.set_xticklabels([str(s) for s in sizes])
+        ax.xaxis.set_minor_formatter(NullFormatter())
+        ax.yaxis.set_major_formatter(FormatStrFormatter("%g"))
+        ax.yaxis.set_minor_formatter(FormatStrFormatter("%g"))
+        ax.set_xlabel(r"$r_{\rm agg}$ (grain radii)")
+        ax.set_ylabel(ylabel)
+        ax.legend(fontsize=7)
+    fig.suptitle("single-aggregate compression (section 4)", fontsize=10)
+    return plots.finish(fig, out)
