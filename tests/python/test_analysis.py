@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from aggjkr import fit, jkr, model, plots, readers
-from conftest import ICE_FILE, R_GRAIN, new_lammps, place, two_grains
+from conftest import R_GRAIN, new_lammps, place, two_grains
 
 r = R_GRAIN
 
