@@ -80,7 +80,7 @@ case "$cmd" in
     install_deps
     build 4Feb2025 build
     echo "== main job: single-aggregate compression, r_agg = 16 r (examples/single-aggregate)"
-    examples/single-aggregate/run.sh 16 1 2
+    examples/single-aggregate/run.sh 16 1 2 1e-5
     ;;
   test)
     install_deps
