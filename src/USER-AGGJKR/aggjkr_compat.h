@@ -9,8 +9,11 @@
 #ifndef LMP_AGGJKR_COMPAT_H
 #define LMP_AGGJKR_COMPAT_H
 
+#include "error.h"
 #include "neighbor.h"
 #include "neigh_request.h"
+
+#include <string>
 
 #if defined(__has_include)
 #if __has_include("npair_bin.h")
@@ -23,6 +26,17 @@
 
 namespace LAMMPS_NS {
 namespace AggJKRCompat {
+
+  // the value of a yes/no keyword (utils::logical is not in 29Sep2021)
+  inline bool yes_no(Error *error, const std::string &keyword, int iarg, int narg, char **arg,
+                     const std::string &usage)
+  {
+    if (iarg + 2 > narg) error->all(FLERR, keyword + " needs yes or no: " + usage);
+    const std::string value = arg[iarg + 1];
+    if (value != "yes" && value != "no")
+      error->all(FLERR, keyword + " takes yes or no, not '" + value + "': " + usage);
+    return value == "yes";
+  }
 
   // half neighbor list whose per-pair contact state lives in fix NEIGH_HISTORY
   template <class Requester>

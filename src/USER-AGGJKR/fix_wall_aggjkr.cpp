@@ -7,6 +7,7 @@
 
 #include "fix_wall_aggjkr.h"
 
+#include "aggjkr_compat.h"
 #include "aggjkr_restart.h"
 
 #include "atom.h"
@@ -102,11 +103,7 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
       own_material = true;
       iarg += 5;
     } else if (key == "resume") {
-      if (iarg + 2 > narg) error->all(FLERR, "resume needs yes or no: {}", usage);
-      const std::string value = arg[iarg + 1];
-      if (value != "yes" && value != "no")
-        error->all(FLERR, "resume takes yes or no, not '{}': {}", value, usage);
-      resume = value == "yes";
+      resume = AggJKRCompat::yes_no(error, "resume", iarg, narg, arg, usage);
       iarg += 2;
     } else
       error->all(FLERR, "Unknown fix wall/aggjkr keyword '{}': {}", key, usage);

@@ -222,9 +222,8 @@ void PairAggJKR::settings(int narg, char **arg)
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "check_cores") == 0) {
-      if (iarg + 2 > narg)
-        error->all(FLERR, "Illegal pair_style aggjkr command: check_cores needs yes or no");
-      check_cores = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
+      check_cores = AggJKRCompat::yes_no(error, "check_cores", iarg, narg, arg,
+                                         "pair_style aggjkr [check_cores yes|no]");
       iarg += 2;
     } else {
       error->all(FLERR,
