@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <mpi.h>
+#include <vector>
 
 namespace AggJKR {
 
@@ -23,21 +24,22 @@ namespace AggJKR {
 inline void write_summed(FILE *fp, MPI_Comm world, int me, const double *head, int nhead,
                          const double *totals, int ntotals)
 {
-  double buf[32];
+  std::vector<double> buf(nhead + ntotals);
   for (int k = 0; k < nhead; k++) buf[k] = head[k];
-  MPI_Allreduce(totals, buf + nhead, ntotals, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(totals, buf.data() + nhead, ntotals, MPI_DOUBLE, MPI_SUM, world);
   if (me == 0) {
     const int size = (nhead + ntotals) * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(buf, sizeof(double), nhead + ntotals, fp);
+    fwrite(buf.data(), sizeof(double), nhead + ntotals, fp);
   }
 }
 
 inline void read_summed(const char *restart_buf, int me, double *head, int nhead,
                         double *totals, int ntotals)
 {
-  double buf[32];
-  memcpy(buf, restart_buf, (nhead + ntotals) * sizeof(double));
+  // the restart buffer need not be aligned for doubles: copied out first
+  std::vector<double> buf(nhead + ntotals);
+  memcpy(buf.data(), restart_buf, (nhead + ntotals) * sizeof(double));
   for (int k = 0; k < nhead; k++) head[k] = buf[k];
   for (int k = 0; k < ntotals; k++) totals[k] = me == 0 ? buf[nhead + k] : 0.0;
 }
