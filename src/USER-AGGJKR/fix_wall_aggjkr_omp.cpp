@@ -39,7 +39,11 @@ FixWallAggJKR::WallSums FixWallAggJKROMP::sum_walls(double ztop, double vtop)
     const int chunk = (nlocal + nthreads - 1) / nthreads;
     const int from = tid * chunk;
     const int to = (from + chunk < nlocal) ? from + chunk : nlocal;
-    if (from < to) wall_range(from, to, ztop, vtop, part[tid]);
+    // the sums in a variable of the thread's own, stored once: adjacent
+    // entries of part share cache lines (as in pair aggjkr/omp)
+    WallSums mine;
+    if (from < to) wall_range(from, to, ztop, vtop, mine);
+    part[tid] = mine;
   }
   WallSums sums;
   for (const WallSums &p : part) sums.add(p);

@@ -12,6 +12,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "neigh_list.h"
+#include "neighbor.h"
 #include "suffix.h"
 
 #include "omp_compat.h"
@@ -36,6 +37,13 @@ void PairAggJKROMP::compute(int eflag, int vflag)
   const int inum = list->inum;
   if ((int) thread_batch.size() < nthreads) thread_batch.resize(nthreads);
   thread_tally.assign(nthreads, Tally());
+  // the work is per neighbour, and grains inside a pile have more of them
+  // than grains at its surface: thread ranges of equal neighbour counts
+  // (equal atom counts left one thread of two waiting a quarter of the
+  // pair time on the pile deck), set again whenever the list is rebuilt
+  if (neighbor->ago == 0 || (int) thread_start.size() != nthreads + 1 ||
+      thread_start[nthreads] != inum)
+    split_by_neighbors(inum, nthreads);
 
 #if defined(_OPENMP)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag)
@@ -43,6 +51,8 @@ void PairAggJKROMP::compute(int eflag, int vflag)
   {
     int ifrom, ito, tid;
     loop_setup_thr(ifrom, ito, tid, inum, nthreads);
+    ifrom = thread_start[tid];
+    ito = thread_start[tid + 1];
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
@@ -60,6 +70,27 @@ void PairAggJKROMP::compute(int eflag, int vflag)
   Tally tally;
   for (const Tally &t : thread_tally) tally.add(t);
   finish_step(tally);
+}
+
+/* ----------------------------------------------------------------------
+   thread_start[t] .. thread_start[t+1]-1: the list entries of thread t,
+   cut where the running sum of neighbour counts passes t/nthreads of all
+------------------------------------------------------------------------- */
+
+void PairAggJKROMP::split_by_neighbors(int inum, int nthreads)
+{
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  bigint total = 0;
+  for (int ii = 0; ii < inum; ii++) total += numneigh[ilist[ii]];
+  thread_start.assign(nthreads + 1, inum);
+  thread_start[0] = 0;
+  bigint sum = 0;
+  int t = 1;
+  for (int ii = 0; ii < inum && t < nthreads; ii++) {
+    sum += numneigh[ilist[ii]];
+    while (t < nthreads && sum * nthreads >= total * t) thread_start[t++] = ii + 1;
+  }
 }
 
 /* ---------------------------------------------------------------------- */

@@ -39,6 +39,8 @@ class PairAggJKROMP : public PairAggJKR, public ThrOMP {
  protected:
   std::vector<ContactBatch> thread_batch;
   std::vector<Tally> thread_tally;
+  std::vector<int> thread_start;    // list entries of thread t: [start[t], start[t+1])
+  void split_by_neighbors(int inum, int nthreads);
   void tally_pair(int i, int j, int nlocal, int newton_pair, double evdwl, double fpair,
                   double dx, double dy, double dz, void *thr) override;
 };

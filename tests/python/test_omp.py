@@ -8,7 +8,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import ICE_FILE, LMP, MPIRUN, read_state
+from conftest import ICE_FILE, ICE_PAIR, LMP, MPIRUN, read_state
 
 
 DECK = """
@@ -72,10 +72,12 @@ def test_threads_match_plain_styles(tmp_path, pile10, ranks):
     assert plain["counts"][2] > 0 and plain["counts"][4] > 0
     # contacts now, formed, broken, at the walls: exactly
     assert omp["counts"] == plain["counts"]
-    # forces at the start: summed in another order, so to round-off
+    # forces at the start: the same contact forces summed in another order
+    # (per-thread arrays), so equal to the round-off of the terms, whose size
+    # is the pull-off force Fc. (The net forces of this pile at rest are
+    # 1e-12 Fc and smaller: they are no scale for the round-off.)
     fs, fo = plain["start"][:, 1:4], omp["start"][:, 1:4]
-    scale = np.abs(fs).max()
-    assert np.abs(fo - fs).max() <= 1e-12 * scale
+    assert np.abs(fo - fs).max() <= 1e-14 * ICE_PAIR.Fc
     # after 1500 steps: positions to a small multiple of round-off, forces,
     # wall forces and the damping total to 1e-8 of their size
     xs, xo = plain["end"][:, 1:4], omp["end"][:, 1:4]
