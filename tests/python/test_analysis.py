@@ -379,3 +379,18 @@ def test_section4_refuses_a_csv_without_the_columns(tmp_path):
     assert res.returncode == 1
     assert "missing columns ['F_bottom', 'Z_agg']" in res.stderr
     assert not (tmp_path / "x.png").exists()
+
+
+def test_fit_takes_a_softening_curve_as_past_its_plateau():
+    """A curve that rises on the law's slope to F_max and then softens
+    (falls at half the slope, as 32 r runs do after their peak) is past its
+    yield point: the fit returns F_max, not 'not reached'."""
+    R = 32 * r
+    k, Fmax = 5.5, 5e-6
+    d = np.linspace(0, 2e-6, 400)
+    d_crit = Fmax / k + 1.5 * r
+    F = np.where(d < d_crit, model.aggregate_force(d, R, k=k, Fmax=Fmax),
+                 Fmax - 0.5 * k * (d - d_crit))
+    res = fit.fit_aggregate_force(d, F, R)
+    assert np.isfinite(res.values["F_max"])
+    assert res.values["k_agg"] == pytest.approx(k, rel=0.15)

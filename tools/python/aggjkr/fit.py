@@ -31,13 +31,14 @@ def _check(x, y, n_min):
 def plateau_reached(x, y, k, d_crit, d_off):
     """Whether the data show the plateau the fit put at d_crit: at least 5
     points beyond it, over at least a fifth of the linear branch's length,
-    and there the force rising at under a quarter of the slope k (a curve
-    that ended on its linear branch, or spiked, keeps rising)."""
+    and there the force rising at under a quarter of the slope k, or falling
+    (a curve that ended on its linear branch, or spiked, keeps rising; one
+    past its yield point levels off or softens)."""
     beyond = x > d_crit
     if beyond.sum() < 5 or x.max() - d_crit < 0.2 * (d_crit - d_off):
         return False
     slope = np.polyfit(x[beyond], y[beyond], 1)[0]
-    return abs(slope) < 0.25 * k
+    return slope < 0.25 * k
 
 
 def fit_aggregate_force(delta_wall, force, r_agg, delta_off=None, params=None):
