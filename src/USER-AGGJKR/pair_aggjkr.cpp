@@ -253,16 +253,18 @@ static int cores_of_this_process()
 
 void PairAggJKR::check_threads_and_cores()
 {
+  // package omp sets one thread count for all ranks; the binding is per rank
   const int nthreads = comm->nthreads;
-  const int bound = cores_of_this_process();
-  int short_of_cores = (bound > 0 && nthreads > bound) ? 1 : 0, any = 0;
-  MPI_Allreduce(&short_of_cores, &any, 1, MPI_INT, MPI_MAX, world);
-  if (any) {
+  int bound = cores_of_this_process();
+  if (bound <= 0) bound = nthreads;    // unknown: nothing to say
+  int fewest = bound;
+  MPI_Allreduce(&bound, &fewest, 1, MPI_INT, MPI_MIN, world);
+  if (nthreads > fewest) {
     const std::string msg = fmt::format(
         "Pair aggjkr: a rank has {} OpenMP threads but may run on only {} core(s) (its CPU "
         "affinity); its threads take turns. Bind each rank to as many cores as threads (Open "
         "MPI: mpirun --map-by slot:PE={} or --bind-to none) or lower 'package omp'",
-        nthreads, bound, nthreads);
+        nthreads, fewest, nthreads);
     if (check_cores) error->all(FLERR, msg);
     if (comm->me == 0) error->warning(FLERR, msg);
   }
@@ -280,15 +282,12 @@ void PairAggJKR::check_threads_and_cores()
     if (strncmp(name, &names[(size_t) p * MPI_MAX_PROCESSOR_NAME], MPI_MAX_PROCESSOR_NAME) == 0)
       ranks_here++;
   const int online = (int) std::thread::hardware_concurrency();
-  int over = (online > 0 && ranks_here * nthreads > online) ? 1 : 0;
-  MPI_Allreduce(MPI_IN_PLACE, &over, 1, MPI_INT, MPI_MAX, world);
-  if (over) {
-    // every rank knows its own node: the one with the largest excess reports
-    error->all(FLERR,
+  // the ranks of an oversubscribed node report it, with that node's numbers
+  if (online > 0 && ranks_here * nthreads > online)
+    error->one(FLERR,
                "Pair aggjkr (check_cores yes): {} ranks x {} OpenMP threads on node {} need {} "
                "cores, but it has {}; use fewer ranks per node or fewer threads",
                ranks_here, nthreads, name, ranks_here * nthreads, online);
-  }
 }
 
 /* ----------------------------------------------------------------------

@@ -16,6 +16,9 @@
 #include "suffix.h"
 
 #include "omp_compat.h"
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 
 using namespace LAMMPS_NS;
 
@@ -38,9 +41,10 @@ void PairAggJKROMP::compute(int eflag, int vflag)
   if ((int) thread_batch.size() < nthreads) thread_batch.resize(nthreads);
   thread_tally.assign(nthreads, Tally());
   // the work is per neighbour, and grains inside a pile have more of them
-  // than grains at its surface: thread ranges of equal neighbour counts
-  // (equal atom counts left one thread of two waiting a quarter of the
-  // pair time on the pile deck), set again whenever the list is rebuilt
+  // than grains at its surface: thread ranges of equal neighbour counts,
+  // set again whenever the list is rebuilt (on the pile deck the two
+  // threads' pair times were 25% apart with equal atom counts, 20% with
+  // this: bench/README.md)
   if (neighbor->ago == 0 || (int) thread_start.size() != nthreads + 1 ||
       thread_start[nthreads] != inum)
     split_by_neighbors(inum, nthreads);
@@ -49,10 +53,12 @@ void PairAggJKROMP::compute(int eflag, int vflag)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag)
 #endif
   {
-    int ifrom, ito, tid;
-    loop_setup_thr(ifrom, ito, tid, inum, nthreads);
-    ifrom = thread_start[tid];
-    ito = thread_start[tid + 1];
+#if defined(_OPENMP)
+    const int tid = omp_get_thread_num();
+#else
+    const int tid = 0;
+#endif
+    const int ifrom = thread_start[tid], ito = thread_start[tid + 1];
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
