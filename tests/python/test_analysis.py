@@ -321,14 +321,17 @@ def test_fit_reports_no_plateau_when_the_curve_keeps_rising():
     assert np.isnan(fit.fit_aggregate_force(d, spiky, r_agg).values["F_max"])
 
 
-def _write_run(path, k, Fmax, r_agg, d_end, bottom_factor=1.0, seed=0):
+def _write_run(path, k, Fmax, r_agg, d_end, bottom_factor=1.0, seed=0, tau=1e-4):
+    """A force.csv of the single-aggregate deck: the walls start at +-r_agg
+    and close as L_z = 2 r_agg exp(-t/tau), so t = -tau ln(1 - delta/(2 r_agg))."""
     d = np.linspace(0, d_end, 400)
+    t = -tau * np.log1p(-d / (2 * r_agg))
     rng = np.random.default_rng(seed)
     F = model.aggregate_force(d, r_agg, k=k, Fmax=Fmax) * (1 + 0.01 * rng.standard_normal(d.size))
     with open(path, "w") as f:
         f.write("step,time,delta_wall,F_top,F_bottom,Z_agg,grains\n")
-        for n, (x, y) in enumerate(zip(d, F)):
-            f.write(f"{n},0,{x},{y},{bottom_factor * y},{8.4 - 1e5 * x},16384\n")
+        for n, (ti, x, y) in enumerate(zip(t, d, F)):
+            f.write(f"{n},{ti!r},{x!r},{y},{bottom_factor * y},{8.4 - 1e5 * x},16384\n")
 
 
 def test_section4_table_and_scaling_figure(tmp_path):
@@ -354,6 +357,7 @@ def test_section4_table_and_scaling_figure(tmp_path):
         assert by[key].F_max == pytest.approx(F, rel=0.02)
         assert by[key].top_bottom == pytest.approx(0.02, abs=1e-3)
         assert by[key].Z_start == pytest.approx(8.4)
+        assert by[key].tau == pytest.approx(1e-4, rel=1e-9)
     assert np.isnan(by[(32, 3)].F_max) and by[(32, 3)].k == pytest.approx(5.3, rel=0.02)
     text = section4.table(runs)
     assert "not reached by 0.9 um" in text
@@ -362,6 +366,7 @@ def test_section4_table_and_scaling_figure(tmp_path):
     Fs = [by[(32, s)].F_max for s in (1, 2)]
     assert f"{np.mean(Fs) * 1e6:.3g} ± {np.std(Fs, ddof=1) * 1e6:.2g} (2 with a plateau)" in text
     fig = section4.scaling_figure(str(tmp_path / "s4.png"), runs)
+    assert "tau = 1e-4 s" in fig.titles[0]
     x, y = fig.series["mean (k)"]
     np.testing.assert_allclose(x, [16, 32])
     np.testing.assert_allclose(y[1], np.mean(ks))
@@ -423,5 +428,12 @@ def test_friction_pairs_runs_by_seed_and_reports_the_change(tmp_path):
             f"{np.mean(kb):.3g} ± {np.std(kb, ddof=1):.2g} |") in text
     fig = friction.figure(str(tmp_path / "f.png"), matched)
     assert "seed 1, tangential wada" in fig.series
+    assert fig.titles[1] == "r_agg = 16 r, tau = 1e-4 s"
     with pytest.raises(ValueError, match="same r_agg and seed"):
         friction.pairs([str(plain / "r16-s1.csv")], [str(wada / "r16-s3.csv")])
+    # a pair squeezed at two rates is refused: the rate moves the curves too
+    fast = tmp_path / "fast"
+    fast.mkdir()
+    _write_run(fast / "r16-s1.csv", 7.5, 2.4e-6, 16 * r, 1.5e-6, seed=11, tau=1e-5)
+    with pytest.raises(ValueError, match="one tau"):
+        friction.pairs([str(plain / "r16-s1.csv")], [str(fast / "r16-s1.csv")])

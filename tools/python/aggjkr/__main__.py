@@ -102,10 +102,12 @@ def main(argv=None):
                 print(f"wrote {path}")
         elif a.cmd == "section4":
             runs = [section4.summarize(path) for path in a.csv]
+            print(f"{section4.tau_label(runs)} (from the rows)")
             print(section4.table(runs))
             print(f"wrote {section4.scaling_figure(a.out, runs)}")
         elif a.cmd == "friction":
             matched = friction.pairs(a.without, a.with_)
+            print(f"{section4.tau_label([m[2] for m in matched])} (from the rows)")
             print(friction.table(matched))
             print(f"wrote {friction.figure(a.out, matched)}")
     except (readers.FormatError, ValueError, OSError) as e:

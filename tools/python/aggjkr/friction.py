@@ -16,6 +16,12 @@ def pairs(frictionless, frictional, params=None):
     if not both:
         raise ValueError("no run with and without friction for the same r_agg and seed "
                          "(names like r16-s1.csv)")
+    for key in both:
+        a, b = plain[key], wada[key]
+        # the rate moves the curves by several percent: a pair is one tau
+        if not np.isclose(a.tau, b.tau, rtol=0.01):
+            raise ValueError(f"{a.path} (tau = {a.tau:.3g} s) and {b.path} (tau = {b.tau:.3g} s): "
+                             "a pair with and without friction must be squeezed at one tau")
     return [(ra, s, plain[(ra, s)], wada[(ra, s)]) for ra, s in both]
 
 
@@ -86,7 +92,8 @@ def figure(out, matched):
                 top.plot(d["delta_wall"] * 1e6, d["F_top"] * 1e6, style, color=colour, lw=1,
                          label=f"seed {s}, {label}")
                 bottom.plot(d["delta_wall"] * 1e6, d["Z_agg"], style, color=colour, lw=1)
-        top.set_title(f"r_agg = {ra} r", fontsize=9)
+        top.set_title(f"r_agg = {ra} r, {section4.tau_label([m[2] for m in matched if m[0] == ra])}",
+                      fontsize=9)
         top.set_ylabel(r"$F_{\rm top}$ (µN)")
         bottom.set_ylabel(r"$\langle Z_{\rm agg}\rangle$")
         bottom.set_xlabel(r"$\delta_{\rm wall}$ (µm)")

@@ -237,6 +237,16 @@ def v_wall_exp(L_z, tau):
     return np.asarray(L_z) / tau
 
 
+def exp_squeeze_tau(time, L_z):
+    """tau of an exp squeeze L_z = L_0 exp(-t/tau), from the rows of a run:
+    minus the inverse slope of log L_z against t. nan where the rows span
+    no time (nothing to fit)."""
+    t, L = np.asarray(time, dtype=float), np.asarray(L_z, dtype=float)
+    if t.size < 2 or np.ptp(t) == 0:
+        return float("nan")
+    return float(-1.0 / np.polyfit(t, np.log(L), 1)[0])
+
+
 def solid_height(n_agg, r_agg, box_side, params=None, **kw):
     """L_z phi: the height of the grains' volume spread over the box floor,
     constant during a squeeze, so that L_z = h / phi."""

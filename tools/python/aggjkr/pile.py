@@ -188,9 +188,7 @@ class Run:
 
     def tau(self):
         """tau of an exp squeeze from L_z(t) (a straight line in log L_z)."""
-        t, L = self.curve["time"], self.curve["L_z"]
-        slope = np.polyfit(t, np.log(L), 1)[0]
-        return -1.0 / slope
+        return model.exp_squeeze_tau(self.curve["time"], self.curve["L_z"])
 
 
 def nearest(values, targets):

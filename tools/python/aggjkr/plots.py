@@ -11,9 +11,11 @@ from . import model  # noqa: E402
 
 class Plotted(str):
     """The path of a written figure; .series maps the label of each curve
-    drawn (lines and markers) to its (x, y) data, so that tests and users
-    can check what a figure shows."""
+    drawn (lines and markers) to its (x, y) data, and .titles lists the
+    figure's and the panels' titles, so that tests and users can check what
+    a figure shows."""
     series = {}
+    titles = []
 
 
 def finish(fig, out, dpi=120):
@@ -27,11 +29,15 @@ def finish(fig, out, dpi=120):
             key = label if label not in series else f"{label} [{n}]"
             series[key] = (np.asarray(line.get_xdata(), dtype=float),
                            np.asarray(line.get_ydata(), dtype=float))
+    suptitle = getattr(fig, "_suptitle", None)
+    titles = ([suptitle.get_text()] if suptitle is not None else []) + \
+        [ax.get_title() for ax in fig.get_axes() if ax.get_title()]
     fig.tight_layout()
     fig.savefig(out, dpi=dpi)
     plt.close(fig)
     path = Plotted(out)
     path.series = series
+    path.titles = titles
     return path
 
 

@@ -29,6 +29,7 @@ class Run:
     Z_end: float
     delta_end: float      # m, the last delta_wall of the run
     top_bottom: float     # sum(F_top - F_bottom) / sum(F_top) beyond delta_off
+    tau: float = float("nan")   # s, of the exp squeeze, from the rows (L_z = 2 r_agg - delta_wall)
 
 
 def name_of(path):
@@ -42,15 +43,29 @@ def name_of(path):
 def summarize(path, params=None):
     p = params or model.DEFAULT
     r_agg_r, seed = name_of(path)
-    d = readers.read_csv(path, required=("delta_wall", "F_top", "F_bottom", "Z_agg"))
-    res = fit.fit_aggregate_force(d["delta_wall"], d["F_top"], r_agg_r * p.r, params=p)
+    d = readers.read_csv(path, required=("time", "delta_wall", "F_top", "F_bottom", "Z_agg"))
+    R = r_agg_r * p.r
+    res = fit.fit_aggregate_force(d["delta_wall"], d["F_top"], R, params=p)
     beyond = d["delta_wall"] > p.delta_off_r * p.r
     top = np.sum(d["F_top"][beyond])
     return Run(path, r_agg_r, seed, res.values["k_agg"], res.errors["k_agg"],
                res.values["F_max"], res.errors["F_max"], res.values["Y_agg"],
                float(d["Z_agg"][0]), float(d["Z_agg"][-1]), float(d["delta_wall"][-1]),
                float(np.sum(d["F_top"][beyond] - d["F_bottom"][beyond]) / top)
-               if top != 0 else float("nan"))
+               if top != 0 else float("nan"),
+               model.exp_squeeze_tau(d["time"], 2 * R - d["delta_wall"]))
+
+
+def tau_label(runs):
+    """The runs' tau for a title: 'tau = 1e-04 s', or each distinct value."""
+    taus = sorted({float(f"{r.tau:.2g}") for r in runs if np.isfinite(r.tau)})
+    if not taus:
+        return "tau unknown"
+
+    def short(t):   # 1e-4, 2e-5, 1.5e-4
+        mantissa, exponent = f"{t:.1e}".split("e")
+        return f"{mantissa.rstrip('0').rstrip('.')}e{int(exponent)}"
+    return "tau = " + ", ".join(short(t) for t in taus) + " s"
 
 
 def mean_sd(values):
@@ -128,5 +143,5 @@ def scaling_figure(out, runs, params=None):
         ax.set_xlabel(r"$r_{\rm agg}$ (grain radii)")
         ax.set_ylabel(ylabel)
         ax.legend(fontsize=7)
-    fig.suptitle("single-aggregate compression (section 4)", fontsize=10)
+    fig.suptitle(f"single-aggregate compression (section 4), {tau_label(runs)}", fontsize=10)
     return plots.finish(fig, out)
