@@ -488,22 +488,23 @@ def test_first_failure_finds_the_peak_the_trough_and_the_climb(tmp_path):
     force after it, <Z_agg> at both, and the slope of the straight climb;
     a curve that only hardens has no failure."""
     from types import SimpleNamespace
-    from aggjkr import friction
+    from aggjkr import friction, readers
     p = tmp_path / "r16-s1.csv"
     d_peak = _write_failing_run(p)
-    f = friction.first_failure(str(p))
+    curve = readers.read_csv(str(p))
+    f = friction.first_failure(curve)
     assert f.F == pytest.approx(10e-6, rel=1e-3)
     assert f.delta == pytest.approx(d_peak, abs=1e-9)
     assert f.F_after == pytest.approx(1.5e-6, rel=1e-2)
     assert f.delta_after == pytest.approx(d_peak + 20e-9, abs=1e-9)
     assert (f.Z_before, f.Z_after) == (8.8, 8.1)
     assert f.rise == pytest.approx(200.0, rel=1e-6)
-    row = friction.failure_table([(16, 1, None, SimpleNamespace(path=str(p)))])
+    row = friction.failure_table([(16, 1, None, SimpleNamespace(curve=curve))])
     assert f"| 16 r | 1 | 10 at {d_peak * 1e6:.3f} | 1.5 at {(d_peak + 20e-9) * 1e6:.3f} | " \
         "8.80 -> 8.10 | 200 |" in row
     q = tmp_path / "r16-s2.csv"
     _write_hardening_run(q)
-    assert friction.first_failure(str(q)) is None
+    assert friction.first_failure(readers.read_csv(str(q))) is None
 
 
 def test_friction_rate_puts_one_seed_at_two_taus_side_by_side(tmp_path):

@@ -5,7 +5,7 @@ r_agg and seed, the change friction makes, and the force curves of each
 pair in one figure."""
 import numpy as np
 
-from . import plots, readers, section4
+from . import plots, section4
 
 
 def _matched(first, second, params=None):
@@ -53,14 +53,14 @@ def force_near(run, delta, half_width=0.025e-6):
     """Mean F_top over delta_wall within delta ± half_width (N); nan where
     the run has no row there. The curves after a failure are spiky: a mean
     over a window compares two runs where single rows would not."""
-    d = readers.read_csv(run.path, required=("delta_wall", "F_top"))
+    d = run.curve
     near = np.abs(d["delta_wall"] - delta) <= half_width
     return float(np.mean(d["F_top"][near])) if near.any() else np.nan
 
 
 def end_force(run, share=0.05):
     """Mean F_top over the last 5% of the run's delta_wall range (N)."""
-    d = readers.read_csv(run.path, required=("delta_wall", "F_top"))
+    d = run.curve
     last = d["delta_wall"] >= d["delta_wall"][-1] * (1 - share)
     return float(np.mean(d["F_top"][last]))
 
@@ -75,17 +75,17 @@ class Failure:
         self.rise = rise                                 # slope of the climb to it (N/m)
 
 
-def first_failure(path, floor=0.25, drop=0.5):
-    """The first brittle failure of a run: the first peak of F_top that is
-    at least floor x the run's highest F_top and after which F_top falls
-    below drop x the peak; the lowest F_top before it climbs back over
-    that; and the slope of the climb, a straight line through the points
-    of the last rise between 20% and 80% of the peak. With friction the
+def first_failure(curve, floor=0.25, drop=0.5):
+    """The first brittle failure of a run's curve (its rows as read, as in
+    Run.curve): the first peak of F_top that is at least floor x the run's
+    highest F_top and after which F_top falls below drop x the peak; the
+    lowest F_top before it climbs back over that; and the slope of the
+    climb, a straight line through the points of the last rise between 20%
+    and 80% of the peak. With friction the
     section-4 law does not describe the curves (no plateau), and its k_agg
     moves 3x between 32 r seeds; this climb and peak are what the curves
     share. None where F_top never fails so."""
-    d = readers.read_csv(path, required=("delta_wall", "F_top", "Z_agg"))
-    x, F, Z = d["delta_wall"], d["F_top"], d["Z_agg"]
+    x, F, Z = curve["delta_wall"], curve["F_top"], curve["Z_agg"]
     peak_so_far = np.maximum.accumulate(F)
     failed = np.flatnonzero((F < drop * peak_so_far) & (peak_so_far >= floor * F.max()))
     if failed.size == 0:
@@ -110,7 +110,7 @@ def failure_table(matched):
     lines = ["| r_agg | seed | first failure: F_top (uN) at delta_wall (um) | "
              "then F_top (uN) at (um) | <Z_agg> before -> after | climb, 20-80% (N/m) |",
              "|---|---|---|---|---|---|"]
-    found = {(ra, s): first_failure(b.path) for ra, s, _, b in matched}
+    found = {(ra, s): first_failure(b.curve) for ra, s, _, b in matched}
     for (ra, s), f in found.items():
         if f is None:
             lines.append(f"| {ra} r | {s} | none | - | - | - |")
@@ -150,7 +150,7 @@ def rate_table(matched, at=1.0e-6):
              f"delta_wall (um) | F_top at {at * 1e6:g} um | F_top at the end |",
              "|---|---|---|---|---|---|---|"]
     for ra, s, a, b in matched:
-        fa, fb = first_failure(a.path), first_failure(b.path)
+        fa, fb = first_failure(a.curve), first_failure(b.curve)
         failure = f"{_peak(fa)} vs {_peak(fb)}" + \
             (f" ({fa.F / fb.F - 1:+.1%})" if fa is not None and fb is not None else "")
         lines.append(f"| {ra} r | {s} | {b.tau:.3g} | {_versus(a.k, b.k)} | {failure} | "
@@ -207,7 +207,7 @@ def figure(out, matched):
         for n, (_, s, a, b) in enumerate(m for m in matched if m[0] == ra):
             colour = f"C{n}"
             for run, style, label in ((a, "--", "frictionless"), (b, "-", "tangential wada")):
-                d = readers.read_csv(run.path, required=("delta_wall", "F_top", "Z_agg"))
+                d = run.curve
                 top.plot(d["delta_wall"] * 1e6, d["F_top"] * 1e6, style, color=colour, lw=1,
                          label=f"seed {s}, {label}")
                 bottom.plot(d["delta_wall"] * 1e6, d["Z_agg"], style, color=colour, lw=1)

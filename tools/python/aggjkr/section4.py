@@ -5,7 +5,7 @@ r_agg, and the scaling figure (k_agg ~ r_agg, F_max ~ r_agg^2, Y_agg
 independent of r_agg) against the paper's laws."""
 import os
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -30,6 +30,8 @@ class Run:
     delta_end: float      # m, the last delta_wall of the run
     top_bottom: float     # sum(F_top - F_bottom) / sum(F_top) beyond delta_off
     tau: float = float("nan")   # s, of the exp squeeze, from the rows (L_z = 2 r_agg - delta_wall)
+    # the rows as read ({column: array}), for analyses beyond the fit
+    curve: dict = field(default=None, repr=False, compare=False)
 
 
 def name_of(path):
@@ -53,7 +55,7 @@ def summarize(path, params=None):
                float(d["Z_agg"][0]), float(d["Z_agg"][-1]), float(d["delta_wall"][-1]),
                float(np.sum(d["F_top"][beyond] - d["F_bottom"][beyond]) / top)
                if top != 0 else float("nan"),
-               model.exp_squeeze_tau(d["time"], 2 * R - d["delta_wall"]))
+               model.exp_squeeze_tau(d["time"], 2 * R - d["delta_wall"]), d)
 
 
 def tau_label(runs):
