@@ -81,10 +81,12 @@ def first_failure(curve, floor=0.25, drop=0.5):
     highest F_top and after which F_top falls below drop x the peak; the
     lowest F_top before it climbs back over that; and the slope of the
     climb, a straight line through the points of the last rise between 20%
-    and 80% of the peak. With friction the
-    section-4 law does not describe the curves (no plateau), and its k_agg
-    moves 3x between 32 r seeds; this climb and peak are what the curves
-    share. None where F_top never fails so."""
+    and 80% of the peak (a partial yield on the way that dips under 80% of
+    the peak, but not under drop x it, lies inside that climb: 32 r seed
+    5 at tau = 1e-4 s). With friction the section-4 law does not describe
+    the curves (no plateau), and its k_agg moves 3x between 32 r seeds;
+    this climb and peak are what the curves share. None where F_top never
+    fails so."""
     x, F, Z = curve["delta_wall"], curve["F_top"], curve["Z_agg"]
     peak_so_far = np.maximum.accumulate(F)
     failed = np.flatnonzero((F < drop * peak_so_far) & (peak_so_far >= floor * F.max()))
