@@ -65,6 +65,7 @@ struct Tangential {
   double k_roll0;       // 4 Fc: k_r at a = a0
   double roll_crit;     // xi_crit
   double rstar;         // R*
+  double k_roll0_rstar; // k_roll0 / R*: a product in the loop, not a division
   double k_twist_a3;    // (16/3) G*: k_t / a^3
   double a0;            // equilibrium contact radius: a = x a0
 };
@@ -79,6 +80,7 @@ inline Tangential make_tangential(const Contact &c, double Rstar, double Gstar, 
   t.k_roll0 = 4.0 * c.Fc;
   t.roll_crit = roll_crit;
   t.rstar = Rstar;
+  t.k_roll0_rstar = t.k_roll0 / Rstar;
   t.k_twist_a3 = 16.0 / 3.0 * Gstar;
   t.a0 = c.a0;
   return t;
@@ -156,7 +158,7 @@ AGGJKR_TANGENTIAL_INLINE double spring_energy(const Tangential &t, double x, dou
                                               double xi_sq, double phi)
 {
   const double a = x * t.a0;
-  return 0.5 * t.k_slide * zeta_sq + 0.5 * t.k_roll0 * x * std::sqrt(x) / t.rstar * xi_sq +
+  return 0.5 * t.k_slide * zeta_sq + 0.5 * t.k_roll0_rstar * x * std::sqrt(x) * xi_sq +
       0.5 * t.k_twist_a3 * a * a * a * phi * phi;
 }
 
@@ -234,8 +236,8 @@ AGGJKR_TANGENTIAL_INLINE void tangential_step(const Tangential &t, const Tangent
   h.xi_z = xz;
   h.phi = phi_stored;
   h.x_last = s * x;
-  out.dissipated = t.k_slide * t.slide_crit * slid + k_roll / t.rstar * t.roll_crit * rolled +
-      k_twist * TWIST_CRIT * twisted;
+  out.dissipated = t.k_slide * t.slide_crit * slid +
+      t.k_roll0_rstar * x * std::sqrt(x) * t.roll_crit * rolled + k_twist * TWIST_CRIT * twisted;
 
   // sliding force on i at its contact point -lever_i n; j: the opposite at
   // +lever_j n; rolling couple k_r n x xi on i, its opposite on j;

@@ -107,9 +107,10 @@ AGGJKR_SIMD_CLONES static void contact_forces_uniform(AGGJKR_CONTACT_FORCES_ARGS
 
 /* the tangential springs of a batch (aggjkr_tangential_law.h), vectorised
    like contact_forces: inputs and outputs are arrays of 'stride' entries
-   per value (history: 7 values, out: force on i, torques on i and j,
-   energy, dissipated). With UNIFORM one set of constants (tc[0]) and
-   levers of r/2. */
+   per value (history: TANGENTIAL_HISTORY values; out: the TangentialOut
+   slots). With UNIFORM one set of constants (tc[0]) and levers of r/2.
+   The springs' energy is not computed here: pass 3 derives it from the
+   updated history on the steps that tally energy. */
 template <bool UNIFORM>
 static AGGJKR_ALWAYS_INLINE void tangential_forces_body(
     int n, int stride, const AggJKR::Tangential *__restrict tc, const int *__restrict ci,
@@ -119,6 +120,7 @@ static AGGJKR_ALWAYS_INLINE void tangential_forces_body(
     const double *__restrict v, const double *__restrict omega, double dt, bool advance,
     double *__restrict hist, double *__restrict out)
 {
+  using Slot = LAMMPS_NS::PairAggJKR;
   const double step = advance ? dt : 0.0;
   AGGJKR_OMP_SIMD
   for (int k = 0; k < n; k++) {
@@ -162,18 +164,17 @@ static AGGJKR_ALWAYS_INLINE void tangential_forces_body(
     hist[5 * stride + k] = h.xi_z;
     hist[6 * stride + k] = h.phi;
     hist[7 * stride + k] = h.x_last;
-    out[k] = res.fx;
-    out[stride + k] = res.fy;
-    out[2 * stride + k] = res.fz;
-    out[3 * stride + k] = res.tix;
-    out[4 * stride + k] = res.tiy;
-    out[5 * stride + k] = res.tiz;
-    out[6 * stride + k] = res.tjx;
-    out[7 * stride + k] = res.tjy;
-    out[8 * stride + k] = res.tjz;
-    out[9 * stride + k] = res.energy;
-    out[10 * stride + k] = res.dissipated;
-    out[11 * stride + k] = res.stiffening;
+    out[Slot::OUT_FX * stride + k] = res.fx;
+    out[Slot::OUT_FY * stride + k] = res.fy;
+    out[Slot::OUT_FZ * stride + k] = res.fz;
+    out[Slot::OUT_TIX * stride + k] = res.tix;
+    out[Slot::OUT_TIY * stride + k] = res.tiy;
+    out[Slot::OUT_TIZ * stride + k] = res.tiz;
+    out[Slot::OUT_TJX * stride + k] = res.tjx;
+    out[Slot::OUT_TJY * stride + k] = res.tjy;
+    out[Slot::OUT_TJZ * stride + k] = res.tjz;
+    out[Slot::OUT_DISSIPATED * stride + k] = res.dissipated;
+    out[Slot::OUT_STIFFENING * stride + k] = res.stiffening;
   }
 }
 
@@ -1136,12 +1137,12 @@ void PairAggJKR::evaluate_batch(ContactBatch &b, double **f, double **torque, in
     const double fpair = b.fpair[k];
     double fx = b.dx[k] * fpair, fy = b.dy[k] * fpair, fz = b.dz[k] * fpair;
     if (FRICTION) {
-      fx += tout[k];
-      fy += tout[S + k];
-      fz += tout[2 * S + k];
-      txi += tout[3 * S + k];
-      tyi += tout[4 * S + k];
-      tzi += tout[5 * S + k];
+      fx += tout[OUT_FX * S + k];
+      fy += tout[OUT_FY * S + k];
+      fz += tout[OUT_FZ * S + k];
+      txi += tout[OUT_TIX * S + k];
+      tyi += tout[OUT_TIY * S + k];
+      tzi += tout[OUT_TIZ * S + k];
     }
     fxi += fx;
     fyi += fy;
@@ -1151,9 +1152,9 @@ void PairAggJKR::evaluate_batch(ContactBatch &b, double **f, double **torque, in
       f[j][1] -= fy;
       f[j][2] -= fz;
       if (FRICTION) {
-        torque[j][0] += tout[6 * S + k];
-        torque[j][1] += tout[7 * S + k];
-        torque[j][2] += tout[8 * S + k];
+        torque[j][0] += tout[OUT_TJX * S + k];
+        torque[j][1] += tout[OUT_TJY * S + k];
+        torque[j][2] += tout[OUT_TJZ * S + k];
       }
     }
     if (NEWTON) {
@@ -1165,8 +1166,8 @@ void PairAggJKR::evaluate_batch(ContactBatch &b, double **f, double **torque, in
     if (FRICTION) {
       double *springs = b.history[k];
       for (int q = 0; q < AggJKR::TANGENTIAL_HISTORY; q++) springs[q] = b.hist[q * S + k];
-      tally.slip_energy += (NEWTON ? 1.0 : b.share[k]) * tout[10 * S + k];
-      tally.stiffening += (NEWTON ? 1.0 : b.share[k]) * tout[11 * S + k];
+      tally.slip_energy += (NEWTON ? 1.0 : b.share[k]) * tout[OUT_DISSIPATED * S + k];
+      tally.stiffening += (NEWTON ? 1.0 : b.share[k]) * tout[OUT_STIFFENING * S + k];
     }
   }
   f[icur][0] += fxi;
@@ -1178,11 +1179,20 @@ void PairAggJKR::evaluate_batch(ContactBatch &b, double **f, double **torque, in
     torque[icur][2] += tzi;
   }
   if (NEWTON) tally.contacts += n;
-  // energy and virial: the tangential force is not along the centre line
+  // energy and virial: the tangential force is not along the centre line;
+  // the springs' energy from their updated history (b.hist, as stored)
   if (FRICTION && evflag)
-    for (int k = 0; k < n; k++)
-      tally_pair_xyz(b.i[k], b.j[k], nlocal, NEWTON, eflag ? tout[9 * S + k] : 0.0, tout[k],
-                     tout[S + k], tout[2 * S + k], b.dx[k], b.dy[k], b.dz[k], thr);
+    for (int k = 0; k < n; k++) {
+      const double *h = &b.hist[k];
+      const double spring_energy = eflag
+          ? AggJKR::spring_energy(b.tangential[UNIFORM ? 0 : k], b.xr[k],
+                                  h[0] * h[0] + h[S] * h[S] + h[2 * S] * h[2 * S],
+                                  h[3 * S] * h[3 * S] + h[4 * S] * h[4 * S] + h[5 * S] * h[5 * S],
+                                  h[6 * S])
+          : 0.0;
+      tally_pair_xyz(b.i[k], b.j[k], nlocal, NEWTON, spring_energy, tout[OUT_FX * S + k],
+                     tout[OUT_FY * S + k], tout[OUT_FZ * S + k], b.dx[k], b.dy[k], b.dz[k], thr);
+    }
   if (evflag) {
     for (int k = 0; k < n; k++) {
       const double evdwl =

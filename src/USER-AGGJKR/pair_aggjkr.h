@@ -40,6 +40,13 @@ class PairAggJKR : public Pair {
   static constexpr int MATERIAL_VALUES = 5;
   // contact model in the tangential plane
   enum TangentialModel { TANGENTIAL_NONE = 0, TANGENTIAL_WADA = 1 };
+  // what the vectorised pass of the tangential springs gives per contact:
+  // force on i, torques on i and j, energy dissipated by slip and gained
+  // by stiffening in this step (TANGENTIAL_OUT slots)
+  enum TangentialOut {
+    OUT_FX, OUT_FY, OUT_FZ, OUT_TIX, OUT_TIY, OUT_TIZ, OUT_TJX, OUT_TJY, OUT_TJZ,
+    OUT_DISSIPATED, OUT_STIFFENING, TANGENTIAL_OUT
+  };
 
   PairAggJKR(class LAMMPS *);
   ~PairAggJKR() override;
@@ -99,12 +106,12 @@ class PairAggJKR : public Pair {
     // friction only: where each contact's springs live, and for the
     // vectorised pass their values, the contact's orientation (+-1 by
     // atom IDs), the share of r that is i's lever, the constants (without
-    // UNIFORM) and the results (TANGENTIAL_OUT values per contact)
+    // UNIFORM) and the results (TangentialOut slots per contact)
     double *history[SIZE];
     double hist[AggJKR::TANGENTIAL_HISTORY * SIZE];
     double orientation[SIZE], lever_share[SIZE];
     AggJKR::Tangential tangential[SIZE];
-    double tangential_out[12 * SIZE];
+    double tangential_out[TANGENTIAL_OUT * SIZE];
     char pad_back[64];
   };
   struct Tally {
