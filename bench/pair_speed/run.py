@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """Speed of pair aggjkr against LAMMPS's pair granular (jkr + viscoelastic
 damping, no tangential force) on the same deck: one CPE ice aggregate of
-r_agg = 32 r (16384 grains), 1 MPI rank, 1 OpenMP thread.
+r_agg = 32 r (16384 grains; --r-agg 16: 2048), 1 MPI rank, 1 OpenMP thread.
 
     /usr/bin/python3 bench/pair_speed/run.py [--lmp build/bin/lmp] [--steps 2000] [--reps 3]
-        [--sort-off] [--perf] [--friction] [--plugin aggjkrplugin.so]
+        [--r-agg 32] [--sort-off] [--perf] [--friction] [--plugin aggjkrplugin.so]
 
 The two styles run in turn, --reps times each; the medians are reported:
 time per atom-step, the ratio, time per contact, and memory per grain
@@ -83,10 +83,10 @@ def median_of(runs):
 
 
 def interleaved(args, builder, tangential, variants, tmp):
-    """The CPE aggregate of r_agg = 32 r, then args.reps rounds of the
+    """The CPE aggregate of r_agg = args.r_agg r, then args.reps rounds of the
     variants (style, sort interval, friction) in turn; medians per variant."""
-    data = os.path.join(tmp, "cpe32.data")
-    subprocess.run([builder, "cpe", "--r-agg", "32", "--seed", "1", "--out", data],
+    data = os.path.join(tmp, f"cpe{args.r_agg}.data")
+    subprocess.run([builder, "cpe", "--r-agg", str(args.r_agg), "--seed", "1", "--out", data],
                    check=True, capture_output=True)
     runs = {v: [] for v in variants}
     for _ in range(args.reps):
@@ -124,6 +124,8 @@ def main():
     ap.add_argument("--build", default=None, help="aggjkr-build (default: next to lmp)")
     ap.add_argument("--steps", type=int, default=2000)
     ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--r-agg", type=int, default=32,
+                    help="aggregate radius in grain radii (16: its contacts' history fits in L2)")
     ap.add_argument("--sort-off", action="store_true")
     ap.add_argument("--perf", action="store_true")
     ap.add_argument("--friction", action="store_true")
