@@ -65,7 +65,6 @@ struct Tangential {
   double k_roll0;       // 4 Fc: k_r at a = a0
   double roll_crit;     // xi_crit
   double rstar;         // R*
-  double k_roll0_rstar; // k_roll0 / R*: a product in the loop, not a division
   double k_twist_a3;    // (16/3) G*: k_t / a^3
   double a0;            // equilibrium contact radius: a = x a0
 };
@@ -80,7 +79,6 @@ inline Tangential make_tangential(const Contact &c, double Rstar, double Gstar, 
   t.k_roll0 = 4.0 * c.Fc;
   t.roll_crit = roll_crit;
   t.rstar = Rstar;
-  t.k_roll0_rstar = t.k_roll0 / Rstar;
   t.k_twist_a3 = 16.0 / 3.0 * Gstar;
   t.a0 = c.a0;
   return t;
@@ -158,14 +156,15 @@ AGGJKR_TANGENTIAL_INLINE double spring_energy(const Tangential &t, double x, dou
                                               double xi_sq, double phi)
 {
   const double a = x * t.a0;
-  return 0.5 * t.k_slide * zeta_sq + 0.5 * t.k_roll0_rstar * x * std::sqrt(x) * xi_sq +
+  return 0.5 * t.k_slide * zeta_sq + 0.5 * t.k_roll0 * x * std::sqrt(x) / t.rstar * xi_sq +
       0.5 * t.k_twist_a3 * a * a * a * phi * phi;
 }
 
-/* What a breaking contact's springs release: their energy at its last
-   step, from the TANGENTIAL_HISTORY values h as stored (zeta, xi, phi,
-   +-a/a0 there; the signs do not matter). */
-inline double released_spring_energy(const Tangential &t, const double *h)
+/* The springs' energy at the contact's last step, from the
+   TANGENTIAL_HISTORY values h as stored (zeta, xi, phi, +-a/a0 there; the
+   signs do not matter): what a breaking contact releases, and what pair
+   aggjkr tallies as the springs' energy of a step. */
+inline double stored_spring_energy(const Tangential &t, const double *h)
 {
   return spring_energy(t, std::fabs(h[7]), h[0] * h[0] + h[1] * h[1] + h[2] * h[2],
                        h[3] * h[3] + h[4] * h[4] + h[5] * h[5], h[6]);
@@ -236,8 +235,8 @@ AGGJKR_TANGENTIAL_INLINE void tangential_step(const Tangential &t, const Tangent
   h.xi_z = xz;
   h.phi = phi_stored;
   h.x_last = s * x;
-  out.dissipated = t.k_slide * t.slide_crit * slid +
-      t.k_roll0_rstar * x * std::sqrt(x) * t.roll_crit * rolled + k_twist * TWIST_CRIT * twisted;
+  out.dissipated = t.k_slide * t.slide_crit * slid + k_roll / t.rstar * t.roll_crit * rolled +
+      k_twist * TWIST_CRIT * twisted;
 
   // sliding force on i at its contact point -lever_i n; j: the opposite at
   // +lever_j n; rolling couple k_r n x xi on i, its opposite on j;

@@ -380,7 +380,7 @@ double FixWallAggJKR::wall_force(int i, int wall, double delta, double rate, dou
     state[i][wall] = 0.0;
     sums.break_energy += AggJKR::break_energy_ratio() * c.Fc * c.delta0;
     if (frictional)    // and what the springs held at the last step
-      sums.break_energy += AggJKR::released_spring_energy(
+      sums.break_energy += AggJKR::stored_spring_energy(
           wall_tangential(atom->type[i], atom->radius[i], c),
           &state[i][2 + AggJKR::TANGENTIAL_HISTORY * wall]);
     return 0.0;

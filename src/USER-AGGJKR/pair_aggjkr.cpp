@@ -1013,7 +1013,7 @@ void PairAggJKR::contact_loop_t(int iifrom, int iito, double **f, double **torqu
           tally.broken += share;
           tally.break_energy += share * ebreak * cu.Fc * cu.delta0;
           if (FRICTION)
-            tally.break_energy += share * AggJKR::released_spring_energy(b.tangential[0], springs);
+            tally.break_energy += share * AggJKR::stored_spring_energy(b.tangential[0], springs);
           continue;
         }
       } else {
@@ -1027,7 +1027,7 @@ void PairAggJKR::contact_loop_t(int iifrom, int iito, double **f, double **torqu
           tally.break_energy += share * ebreak * c.Fc * c.delta0;
           if (FRICTION)
             tally.break_energy += share *
-                AggJKR::released_spring_energy(contact_tangential(itype, jtype, radi, radius[j]),
+                AggJKR::stored_spring_energy(contact_tangential(itype, jtype, radi, radius[j]),
                                                springs);
           continue;
         }
@@ -1180,15 +1180,12 @@ void PairAggJKR::evaluate_batch(ContactBatch &b, double **f, double **torque, in
   }
   if (NEWTON) tally.contacts += n;
   // energy and virial: the tangential force is not along the centre line;
-  // the springs' energy from their updated history (b.hist, as stored)
+  // the springs' energy from their history as just written back (its
+  // last-step a/a0 is this step's)
   if (FRICTION && evflag)
     for (int k = 0; k < n; k++) {
-      const double *h = &b.hist[k];
       const double spring_energy = eflag
-          ? AggJKR::spring_energy(b.tangential[UNIFORM ? 0 : k], b.xr[k],
-                                  h[0] * h[0] + h[S] * h[S] + h[2 * S] * h[2 * S],
-                                  h[3 * S] * h[3 * S] + h[4 * S] * h[4 * S] + h[5 * S] * h[5 * S],
-                                  h[6 * S])
+          ? AggJKR::stored_spring_energy(b.tangential[UNIFORM ? 0 : k], b.history[k])
           : 0.0;
       tally_pair_xyz(b.i[k], b.j[k], nlocal, NEWTON, spring_energy, tout[OUT_FX * S + k],
                      tout[OUT_FY * S + k], tout[OUT_FZ * S + k], b.dx[k], b.dy[k], b.dz[k], thr);
