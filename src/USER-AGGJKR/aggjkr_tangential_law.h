@@ -61,6 +61,16 @@ inline double reduced_shear_modulus(double E1, double nu1, double E2, double nu2
   return 1.0 / (2.0 * (2.0 - nu1) * (1.0 + nu1) / E1 + 2.0 * (2.0 - nu2) * (1.0 + nu2) / E2);
 }
 
+/* Shear modulus of the twisting spring, k_t = (16/3) G_t a^3. A bonded
+   circular contact twisted against a rigid punch has the torsional stiffness
+   (16/3) G a^3 (Johnson 1985, Contact Mechanics, section 3.9); two bodies
+   twist in series, each by its share of the relative angle, so
+   1/G_t = 1/G1 + 1/G2 with G = E / (2 (1 + nu)): G/2 for two like grains. */
+inline double twisting_shear_modulus(double E1, double nu1, double E2, double nu2)
+{
+  return 1.0 / (2.0 * (1.0 + nu1) / E1 + 2.0 * (1.0 + nu2) / E2);
+}
+
 /* The constants of one contact type, derived once. */
 struct Tangential {
   double k_slide;       // k_s = 8 G* a0
@@ -68,13 +78,14 @@ struct Tangential {
   double k_roll0;       // 4 Fc: k_r at a = a0
   double roll_crit;     // xi_crit
   double rstar;         // R*
-  double k_twist_a3;    // (16/3) G*: k_t / a^3
+  double k_twist_a3;    // (16/3) G_t: k_t / a^3
   double a0;            // equilibrium contact radius: a = x a0
 };
 
-/* nu: Poisson's ratio in zeta_crit (the mean of the two for unlike bodies). */
-inline Tangential make_tangential(const Contact &c, double Rstar, double Gstar, double nu,
-                                  double roll_crit)
+/* Gstar: the sliding spring's G*; Gtwist: the twisting spring's G_t; nu:
+   Poisson's ratio in zeta_crit (the mean of the two for unlike bodies). */
+inline Tangential make_tangential(const Contact &c, double Rstar, double Gstar, double Gtwist,
+                                  double nu, double roll_crit)
 {
   Tangential t;
   t.k_slide = 8.0 * Gstar * c.a0;
@@ -82,7 +93,7 @@ inline Tangential make_tangential(const Contact &c, double Rstar, double Gstar, 
   t.k_roll0 = 4.0 * c.Fc;
   t.roll_crit = roll_crit;
   t.rstar = Rstar;
-  t.k_twist_a3 = 16.0 / 3.0 * Gstar;
+  t.k_twist_a3 = 16.0 / 3.0 * Gtwist;
   t.a0 = c.a0;
   return t;
 }

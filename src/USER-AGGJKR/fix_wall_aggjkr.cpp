@@ -412,7 +412,10 @@ AggJKR::Tangential FixWallAggJKR::wall_tangential(int itype, double radius,
     nu = m.nu;
     roll_crit = m.roll_crit;
   }
-  return AggJKR::make_tangential(c, radius, AggJKR::reduced_shear_modulus(E, nu, E, nu), nu,
+  // the wall is an elastic body of the contact's material (as its E*):
+  // G* and G_t of two like bodies
+  return AggJKR::make_tangential(c, radius, AggJKR::reduced_shear_modulus(E, nu, E, nu),
+                                 AggJKR::twisting_shear_modulus(E, nu, E, nu), nu,
                                  roll_crit);
 }
 

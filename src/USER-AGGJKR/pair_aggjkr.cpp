@@ -271,7 +271,7 @@ PairAggJKR::PairAggJKR(LAMMPS *lmp) : Pair(lmp)
   svector = new double[single_extra];
 
   pairmat = nullptr;
-  estar = gamma_ij = damping_ij = gstar = nu_ij = roll_crit_ij = nullptr;
+  estar = gamma_ij = damping_ij = gstar = gtwist = nu_ij = roll_crit_ij = nullptr;
   explicit_coeff = fixed_flag = nullptr;
   fixed_contact = nullptr;
   fixed_tangential = nullptr;
@@ -326,6 +326,7 @@ PairAggJKR::~PairAggJKR()
     memory->destroy(gamma_ij);
     memory->destroy(damping_ij);
     memory->destroy(gstar);
+    memory->destroy(gtwist);
     memory->destroy(nu_ij);
     memory->destroy(roll_crit_ij);
     memory->destroy(explicit_coeff);
@@ -362,6 +363,7 @@ void PairAggJKR::allocate()
   memory->create(gamma_ij, n, n, "pair:gamma");
   memory->create(damping_ij, n, n, "pair:damping");
   memory->create(gstar, n, n, "pair:gstar");
+  memory->create(gtwist, n, n, "pair:gtwist");
   memory->create(nu_ij, n, n, "pair:nu");
   memory->create(roll_crit_ij, n, n, "pair:roll_crit");
   memory->create(explicit_coeff, n, n, "pair:explicit_coeff");
@@ -370,7 +372,7 @@ void PairAggJKR::allocate()
     for (int j = 0; j < n; j++) {
       setflag[i][j] = explicit_coeff[i][j] = fixed_flag[i][j] = 0;
       estar[i][j] = gamma_ij[i][j] = damping_ij[i][j] = 0.0;
-      gstar[i][j] = nu_ij[i][j] = roll_crit_ij[i][j] = 0.0;
+      gstar[i][j] = gtwist[i][j] = nu_ij[i][j] = roll_crit_ij[i][j] = 0.0;
       pairmat[i][j] = Material{0.0, 0.0, 0.0, 0.0, 0.0};
     }
   type_rmin = new double[n];
@@ -586,6 +588,7 @@ void PairAggJKR::mix_pair(int i, int j)
     gamma_ij[i][j] = m.gamma;
     damping_ij[i][j] = m.damping;
     gstar[i][j] = AggJKR::reduced_shear_modulus(m.E, m.nu, m.E, m.nu);
+    gtwist[i][j] = AggJKR::twisting_shear_modulus(m.E, m.nu, m.E, m.nu);
     nu_ij[i][j] = m.nu;
     roll_crit_ij[i][j] = m.roll_crit;
   } else {
@@ -599,6 +602,7 @@ void PairAggJKR::mix_pair(int i, int j)
     gamma_ij[i][j] = sqrt(a.gamma * b.gamma);
     damping_ij[i][j] = sqrt(a.damping * b.damping);
     gstar[i][j] = AggJKR::reduced_shear_modulus(a.E, a.nu, b.E, b.nu);
+    gtwist[i][j] = AggJKR::twisting_shear_modulus(a.E, a.nu, b.E, b.nu);
     nu_ij[i][j] = 0.5 * (a.nu + b.nu);
     roll_crit_ij[i][j] = sqrt(a.roll_crit * b.roll_crit);
   }
@@ -606,6 +610,7 @@ void PairAggJKR::mix_pair(int i, int j)
   gamma_ij[j][i] = gamma_ij[i][j];
   damping_ij[j][i] = damping_ij[i][j];
   gstar[j][i] = gstar[i][j];
+  gtwist[j][i] = gtwist[i][j];
   nu_ij[j][i] = nu_ij[i][j];
   roll_crit_ij[j][i] = roll_crit_ij[i][j];
 }
@@ -813,6 +818,7 @@ AggJKR::Tangential PairAggJKR::pair_tangential(int itype, int jtype, double radi
 {
   return AggJKR::make_tangential(pair_contact(itype, jtype, radi, radj),
                                  AggJKR::reduced_radius(radi, radj), gstar[itype][jtype],
+                                 gtwist[itype][jtype],
                                  nu_ij[itype][jtype], roll_crit_ij[itype][jtype]);
 }
 
@@ -1292,6 +1298,22 @@ double PairAggJKR::single(int i, int j, int itype, int jtype, double rsq, double
   svector[3] = cf.damping;
   svector[4] = 1.0;
   return cf.energy;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairAggJKR::contact_fpair(int i, int j, double dx, double dy, double dz) const
+{
+  const double radi = atom->radius[i], radj = atom->radius[j];
+  const double r = sqrt(dx * dx + dy * dy + dz * dz);
+  double **v = atom->v;
+  const double delta_rate =
+      -((v[i][0] - v[j][0]) * dx + (v[i][1] - v[j][1]) * dy + (v[i][2] - v[j][2]) * dz) / r;
+  const int itype = atom->type[i], jtype = atom->type[j];
+  const Contact c = fixed_flag[itype][jtype] ? fixed_contact[itype][jtype]
+                                             : pair_contact(itype, jtype, radi, radj);
+  const AggJKR::ContactForce cf = AggJKR::contact_force(c, radi + radj - r, delta_rate);
+  return (cf.elastic + cf.damping) / r;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -70,13 +70,17 @@ class PairAggJKR : public Pair {
   bool frictional() const { return tangential == TANGENTIAL_WADA; }
   // the contact flags per neighbor pair (firstflag), for agg/coordination
   class FixNeighHistory *history_fix() const { return fix_history; }
+  // normal force (JKR elastic + damping) of grains i and j in contact, at
+  // d = x_i - x_j, over the distance: the force on i is fpair d
+  double contact_fpair(int i, int j, double dx, double dy, double dz) const;
 
  protected:
   Material **pairmat;     // per type pair: (E, nu, gamma, C_D) as given
   double **estar;         // effective modulus per type pair
   double **gamma_ij;      // surface energy per type pair
   double **damping_ij;    // C_D per type pair
-  double **gstar;         // effective shear modulus per type pair
+  double **gstar;         // effective shear modulus per type pair (sliding)
+  double **gtwist;        // twisting spring's shear modulus, 1/G_t = 1/G_i + 1/G_j
   double **nu_ij;         // Poisson's ratio in the sliding limit per type pair
   double **roll_crit_ij;  // critical rolling displacement per type pair
   int **explicit_coeff;   // 1 if pair_coeff I J was given for this pair

@@ -21,7 +21,10 @@ G_STAR = 1.0 / (2 * 2 * (2 - NU) * (1 + NU) / E)   # two bodies of one material
 K_SLIDE = 8 * G_STAR * A0
 SLIDE_CRIT = (2 - NU) / (16 * np.pi) * A0
 K_ROLL = 4 * FC                 # at a = a0
-K_TWIST = 16.0 / 3.0 * G_STAR * A0 ** 3
+# twisting: a bonded punch on a half-space has (16/3) G a^3 (Johnson 1985,
+# section 3.9); two like grains twist in series, each by half the angle
+G_SHEAR = E / (2 * (1 + NU))
+K_TWIST = 16.0 / 3.0 * (G_SHEAR / 2) * A0 ** 3
 TWIST_CRIT = 1 / (16 * np.pi)
 DT = 1e-11
 # two grains at their equilibrium compression along x
@@ -140,7 +143,7 @@ def test_rolling_energy():
 
 def test_twisting_spring_and_limit():
     """Grain 1 turns about the contact normal (x), grain 2 is held: the
-    torque is k_t phi, k_t = (16/3) G* a^3 at a = a0, up to phi_crit =
+    torque is k_t phi, k_t = (16/3) (G/2) a^3 at a = a0, up to phi_crit =
     1/(16 pi), then stays there."""
     lmp = new_lammps()
     period = 2e-6
@@ -367,7 +370,7 @@ WALL = ICE_PAIR.wall(R_GRAIN, E, NU, GAMMA, 0.7168)
 G_WALL = G_STAR                       # the wall is of the grain's material
 K_SLIDE_WALL = 8 * G_WALL * WALL.a0
 SLIDE_CRIT_WALL = (2 - NU) / (16 * np.pi) * WALL.a0
-K_TWIST_WALL = 16.0 / 3.0 * G_WALL * WALL.a0 ** 3
+K_TWIST_WALL = 16.0 / 3.0 * (G_SHEAR / 2) * WALL.a0 ** 3   # grain and wall in series
 
 
 def grain_on_wall(lmp, move, tangential=""):

@@ -21,7 +21,8 @@ Tangential ice()
 {
   const double Rstar = reduced_radius(r, r);
   const Contact c = make_contact(Rstar, reduced_modulus(E, nu, E, nu), gamma_ice, 0.0);
-  return make_tangential(c, Rstar, reduced_shear_modulus(E, nu, E, nu), nu, roll_crit);
+  return make_tangential(c, Rstar, reduced_shear_modulus(E, nu, E, nu),
+                         twisting_shear_modulus(E, nu, E, nu), nu, roll_crit);
 }
 
 struct V {
