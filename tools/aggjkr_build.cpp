@@ -4,7 +4,7 @@
 //
 //   aggjkr-build cpe  --r-agg N [--radius R] [--phi-agg 0.5] [--seed S] --out FILE
 //   aggjkr-build rbd  --n-spheres N --r-agg N [--box 12] [--seed S] --out FILE
-//   aggjkr-build pile --n-agg N --r-agg N [--box 12] [--phi-agg 0.5] [--radius R]
+//   aggjkr-build pile --n-agg N|paper --r-agg N [--box 12] [--phi-agg 0.5] [--radius R]
 //                     [--seed S] --out FILE
 //   common: [--density 1000] [--E 7e9] [--nu 0.25] [--gamma 0.1]
 //
@@ -67,6 +67,13 @@ struct Random {
 
 // ---------------------------------------------------------------- options
 
+// The paper's pile: 200 aggregates in a box 12 r_agg wide. A reduced pile
+// keeps N_agg / (L_x / r_agg)^2 = 200/144, so that its solid height (at
+// phi_str = 1) stays 5.82 r_agg, about three aggregates deep; a thinner pile
+// is one or two layers in stage 2, where the mean-field P_S2 cannot apply.
+constexpr double PAPER_N_AGG = 200, PAPER_BOX = 12;
+constexpr long PAPER_ASPECT = -2;    // --n-agg paper, resolved against --box
+
 struct Options {
   std::string mode, out;
   double r_agg = 0, radius = 1e-7, phi_agg = 0.5, box = 12, density = 1000;
@@ -104,7 +111,8 @@ Options parse(int argc, char **argv)
     else if (opt == "--nu") o.nu = parse_number(opt, val);
     else if (opt == "--gamma") o.gamma = parse_number(opt, val);
     else if (opt == "--n-spheres" && o.mode == "rbd") o.n_spheres = std::lround(parse_number(opt, val));
-    else if (opt == "--n-agg" && o.mode == "pile") o.n_agg = std::lround(parse_number(opt, val));
+    else if (opt == "--n-agg" && o.mode == "pile")
+      o.n_agg = std::string(val) == "paper" ? PAPER_ASPECT : std::lround(parse_number(opt, val));
     else if (opt == "--seed") {
       const double s = parse_number(opt, val);
       if (s < 0 || s != std::floor(s)) throw Failure("--seed needs a non-negative integer");
@@ -123,7 +131,9 @@ Options parse(int argc, char **argv)
   if (o.mode != "cpe" && !(o.box > 4))
     throw Failure("--box must exceed 4 (box side in r_agg; spheres must not meet two images)");
   if (o.mode == "rbd" && o.n_spheres < 1) throw Failure("--n-spheres must be >= 1");
-  if (o.mode == "pile" && o.n_agg < 1) throw Failure("--n-agg must be >= 1");
+  if (o.mode == "pile" && o.n_agg == PAPER_ASPECT)
+    o.n_agg = std::max(1L, std::lround(PAPER_N_AGG / (PAPER_BOX * PAPER_BOX) * o.box * o.box));
+  if (o.mode == "pile" && o.n_agg < 1) throw Failure("--n-agg must be >= 1 (or 'paper')");
   return o;
 }
 
@@ -495,10 +505,22 @@ int run_pile(const Options &o, const std::string &cmd)
                for (const Vec &g : agg.grains) put(Vec{c.x + g.x, c.y + g.y, c.z + g.z});
              });
   const double phi = per * o.n_agg * 4.0 / 3.0 * PI * std::pow(o.radius, 3) / (L * L * ztop);
+  // the pile's height at phi_str = 1 (spheres of r_agg filling the box
+  // bottom), against the paper's 200 / 12^2 aspect
+  const double solid_height = o.n_agg * 4.0 / 3.0 * PI / (o.box * o.box);
+  const double paper_height = PAPER_N_AGG * 4.0 / 3.0 * PI / (PAPER_BOX * PAPER_BOX);
   std::printf("pile: %ld grains in %ld aggregates of %ld, phi %.4f, phi_str %.4f, mean "
               "coordination %.3f, box %.6g x %.6g x %.6g m -> %s\n",
               per * o.n_agg, o.n_agg, per, phi, phi / o.phi_agg, zsum / o.n_agg, L, L, ztop,
               o.out.c_str());
+  std::printf("pile: solid height at phi_str = 1: %.3f r_agg (%.2f aggregate diameters; the "
+              "paper's pile: %.3f r_agg)\n",
+              solid_height, solid_height / 2, paper_height);
+  if (solid_height < 0.85 * paper_height)
+    std::printf("pile: warning: thinner than the paper's aspect (N_agg / box^2 = 200/144); in "
+                "stage 2 it is under %.1f aggregate layers and the mean-field P_S2 does not "
+                "apply. --n-agg paper sizes N_agg from --box\n",
+                solid_height / 2);
   return 0;
 }
 
@@ -511,8 +533,9 @@ int main(int argc, char **argv)
         "usage:\n"
         "  aggjkr-build cpe  --r-agg N [--radius R] [--phi-agg 0.5] [--seed S] --out FILE\n"
         "  aggjkr-build rbd  --n-spheres N --r-agg N [--box 12] [--seed S] --out FILE\n"
-        "  aggjkr-build pile --n-agg N --r-agg N [--box 12] [--phi-agg 0.5] [--radius R]\n"
+        "  aggjkr-build pile --n-agg N|paper --r-agg N [--box 12] [--phi-agg 0.5] [--radius R]\n"
         "                    [--seed S] --out FILE\n"
+        "                    (--n-agg paper: 200/144 box^2 aggregates, the paper's aspect)\n"
         "  common: [--density 1000] [--E 7e9] [--nu 0.25] [--gamma 0.1]\n"
         "--r-agg in grain radii, --radius in m, --box in r_agg (L_x = L_y = box r_agg).\n");
     return 0;

@@ -160,6 +160,25 @@ def test_pile_counts_and_whole_aggregates(pile):
     assert d.box[2, 1] - u[:, 2].max() < 2.5 * r
 
 
+@pytest.mark.parametrize("box,n_agg", [(6, 50), (12, 200), (5, 35)])
+def test_pile_at_the_papers_aspect(tmp_path, box, n_agg):
+    """--n-agg paper keeps the paper's 200 aggregates per (12 r_agg)^2 of
+    floor, and the builder states the solid height N (4 pi / 3) r_agg^3 / L^2
+    (5.82 r_agg at that aspect); a thinner pile is warned about."""
+    # small sparse aggregates: the aspect counts spheres of r_agg only
+    out, txt = build(tmp_path, "pile", "--n-agg", "paper", "--box", str(box), "--r-agg", "4",
+                     "--phi-agg", "0.25", "--seed", "2")
+    d = DataFile(out)
+    assert len(np.unique(d.mol)) == n_agg == round(200 / 144 * box ** 2)
+    height = n_agg * 4 / 3 * np.pi / box ** 2
+    assert f"solid height at phi_str = 1: {height:.3f} r_agg" in txt
+    assert "warning" not in txt
+    _, thin = build(tmp_path, "pile", "--n-agg", "20", "--box", "6", "--r-agg", "4",
+                    "--phi-agg", "0.25", name="thin.data")
+    assert f"solid height at phi_str = 1: {20 * 4 / 3 * np.pi / 36:.3f} r_agg" in thin
+    assert "warning: thinner than the paper's aspect" in thin
+
+
 def test_pile_aggregates_apart(pile):
     _, d, _ = pile
     L = d.lengths
