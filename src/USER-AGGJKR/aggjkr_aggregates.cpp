@@ -6,9 +6,11 @@
 #include "aggjkr_aggregates.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "compute_chunk_atom.h"
 #include "domain.h"
 #include "error.h"
+#include "memory.h"
 #include "modify.h"
 
 using namespace LAMMPS_NS;
@@ -95,4 +97,32 @@ int AggregateCentres::compute(int groupbit)
     domain->remap(&com[3 * c]);
   }
   return nchunk;
+}
+
+void LAMMPS_NS::check_ghost_molecules(LAMMPS *lmp, const std::string &who)
+{
+  Atom *atom = lmp->atom;
+  if (!atom->molecule_flag)
+    lmp->error->all(FLERR,
+                    "{} needs molecule IDs (aggregate membership): read the data file with 'fix "
+                    "ID all property/atom mol ghost yes' and 'read_data ... fix ID NULL "
+                    "Molecules', or use a molecular atom style",
+                    who);
+  const int nall = atom->nlocal + atom->nghost;
+  double **ids = nullptr;
+  lmp->memory->create(ids, atom->nmax > 0 ? atom->nmax : 1, 1, "aggjkr:ghost_mol");
+  for (int i = 0; i < atom->nlocal; i++) ids[i][0] = (double) atom->molecule[i];
+  lmp->comm->forward_comm_array(1, ids);
+  int stale = 0;
+  for (int i = atom->nlocal; i < nall; i++)
+    if (ids[i][0] != (double) atom->molecule[i]) stale = 1;
+  lmp->memory->destroy(ids);
+  int stale_all = 0;
+  MPI_Allreduce(&stale, &stale_all, 1, MPI_INT, MPI_MAX, lmp->world);
+  if (stale_all)
+    lmp->error->all(FLERR,
+                    "{} needs the molecule IDs of ghost atoms, and they are not communicated: "
+                    "define the fix property/atom that holds 'mol' with 'ghost yes', e.g. 'fix "
+                    "mol all property/atom mol ghost yes'",
+                    who);
 }

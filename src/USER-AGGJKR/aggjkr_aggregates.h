@@ -35,6 +35,14 @@ class AggregateCentres : protected Pointers {
   class ComputeChunkAtom *cchunk;
 };
 
+/* Stops with an error naming 'who' unless every ghost atom holds the
+   molecule ID of the atom it images: a fix property/atom holding 'mol'
+   without 'ghost yes' leaves them stale. Checked by communicating the IDs
+   and comparing, not by looking for some fix with 'ghost yes' (another
+   fix may have it while the one holding mol does not). Collective; call
+   when the ghosts are current (in a compute, not in init()). */
+void check_ghost_molecules(class LAMMPS *lmp, const std::string &who);
+
 }    // namespace LAMMPS_NS
 
 #endif

@@ -3,7 +3,9 @@
    USER-AGGJKR: aggregate-aggregate contacts from centres of mass: pairs at
    d_agg <= 2 r_agg (minimum image), <Z_str>, <delta_agg>, the distribution
    of contact angles to z and the cumulative distribution of delta_agg;
-   the contact list as local data.
+   the contact list as local data; with 'forces yes' also the net force the
+   grain contacts across each aggregate pair transmit, and the contact
+   stress sum (Love-Weber) over aggregate pairs.
 ------------------------------------------------------------------------- */
 
 #ifdef COMPUTE_CLASS
@@ -33,15 +35,22 @@ class ComputeAggContact : public Compute {
 
  private:
   class AggregateCentres *centres;
+  class PairAggJKR *pair;
   double r_agg, dmax;
   int nbins;
+  bool forces;    // 'forces yes': sum the grain contacts between aggregates
   struct Pair {
-    int i, j;
+    int i, j;                // aggregates (chunk IDs), i < j
     double d, delta, theta;
+    double f[3];             // force on aggregate i from j (with 'forces yes')
+    double fn;               // its component along the centre line, + apart
   };
   std::vector<Pair> pairs;
+  double stress_sum;     // sum over aggregate pairs of F_z l_z (N m)
+  double outside_pairs;  // touching aggregate pairs with centres beyond 2 r_agg
   int nlocal_rows;
   void find_contacts();
+  void sum_forces();
 };
 
 }    // namespace LAMMPS_NS

@@ -7,6 +7,7 @@
 
 #include "aggjkr_aggregates.h"
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_wall_aggjkr.h"
 #include "memory.h"
@@ -17,6 +18,24 @@
 #include <vector>
 
 using namespace LAMMPS_NS;
+
+/* L . I^-1 L / 2 for the angular momentum L and the symmetric inertia
+   tensor I (xx yy zz xy xz yz); 0 for a tensor without an inverse (an
+   aggregate of one grain, or grains on a line) */
+
+static double rigid_rotation_energy(const double *L, const double *I)
+{
+  const double a = I[0], b = I[1], c = I[2], xy = I[3], xz = I[4], yz = I[5];
+  // adjugate of [[a xy xz] [xy b yz] [xz yz c]]
+  const double A00 = b * c - yz * yz, A11 = a * c - xz * xz, A22 = a * b - xy * xy;
+  const double A01 = xz * yz - xy * c, A02 = xy * yz - xz * b, A12 = xy * xz - a * yz;
+  const double det = a * A00 + xy * A01 + xz * A02;
+  if (!(det > 1e-12 * a * b * c)) return 0.0;
+  const double w0 = (A00 * L[0] + A01 * L[1] + A02 * L[2]) / det;
+  const double w1 = (A01 * L[0] + A11 * L[1] + A12 * L[2]) / det;
+  const double w2 = (A02 * L[0] + A12 * L[1] + A22 * L[2]) / det;
+  return 0.5 * (w0 * L[0] + w1 * L[1] + w2 * L[2]);
+}
 
 /* compute ID group agg/velocity CHUNK_ID WALL_FIX_ID R_AGG */
 
@@ -32,14 +51,14 @@ ComputeAggVelocity::ComputeAggVelocity(LAMMPS *lmp, int narg, char **arg) :
   if (r_agg <= 0.0)
     error->all(FLERR, "Compute agg/velocity: aggregate radius R_AGG = {} must be > 0", r_agg);
   vector_flag = 1;
-  size_vector = 3;
+  size_vector = 4;
   extvector = 0;
   array_flag = 1;
-  size_array_cols = 2;
+  size_array_cols = 3;
   size_array_rows = 0;
   size_array_rows_variable = 1;
   extarray = 0;
-  vector = new double[3];
+  vector = new double[4];
   array = nullptr;
 }
 
@@ -61,53 +80,79 @@ void ComputeAggVelocity::evaluate()
   const int n = centres->compute(groupbit);
   const int *ichunk = centres->ichunk;
 
-  // K_rot per aggregate: kinetic energy about the aggregate's own motion
-  std::vector<double> local(n, 0.0), krot(n, 0.0);
+  // per aggregate: K_rot, the kinetic energy about the aggregate's own
+  // motion (the paper's, vibration included); the angular momentum L and
+  // the inertia tensor about the centre, whose rigid-body part
+  // K_rigid = L . I^-1 L / 2 leaves the grains' vibration out
+  constexpr int NS = 10;    // K_rot, L (3), I (xx yy zz xy xz yz)
+  std::vector<double> local(NS * n, 0.0), sums(NS * n, 0.0);
+  double **x = atom->x;
   double **v = atom->v;
   const double *rmass = atom->rmass;
+  const imageint *image = atom->image;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit) || ichunk[i] <= 0) continue;
     const int c = ichunk[i] - 1;
     const double m = rmass ? rmass[i] : atom->mass[atom->type[i]];
-    double du2 = 0.0;
+    double u[3], r[3], w[3];
+    domain->unmap(x[i], image[i], u);
     for (int d = 0; d < 3; d++) {
-      const double du = v[i][d] - centres->vcm[3 * c + d];
-      du2 += du * du;
+      r[d] = u[d] - centres->com[3 * c + d];
+      w[d] = v[i][d] - centres->vcm[3 * c + d];
     }
-    local[c] += 0.5 * m * du2;
+    // the centre was put back into the box: the nearest image of the grain
+    domain->minimum_image(r[0], r[1], r[2]);
+    double *row = &local[NS * c];
+    row[0] += 0.5 * m * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    row[1] += m * (r[1] * w[2] - r[2] * w[1]);
+    row[2] += m * (r[2] * w[0] - r[0] * w[2]);
+    row[3] += m * (r[0] * w[1] - r[1] * w[0]);
+    const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+    row[4] += m * (r2 - r[0] * r[0]);
+    row[5] += m * (r2 - r[1] * r[1]);
+    row[6] += m * (r2 - r[2] * r[2]);
+    row[7] -= m * r[0] * r[1];
+    row[8] -= m * r[0] * r[2];
+    row[9] -= m * r[1] * r[2];
   }
-  MPI_Allreduce(local.data(), krot.data(), n, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(local.data(), sums.data(), NS * n, MPI_DOUBLE, MPI_SUM, world);
 
   if (n > maxrows) {
     memory->destroy(array);
     maxrows = n;
-    memory->create(array, maxrows, 2, "agg/velocity:array");
+    memory->create(array, maxrows, 3, "agg/velocity:array");
   }
   size_array_rows = n;
   const double zlo = wall->bottom_now();
   const double Lz = wall->top_now() - zlo;
   const double vwall = wall->wall_speed_now();
-  double sum_tra = 0.0, sum_rot = 0.0;
+  double sum_tra = 0.0, sum_rot = 0.0, sum_rigid = 0.0;
   int nagg = 0;
   for (int c = 0; c < n; c++) {
-    array[c][0] = array[c][1] = 0.0;
+    array[c][0] = array[c][1] = array[c][2] = 0.0;
     if (centres->mass[c] <= 0.0) continue;
     const double *vc = &centres->vcm[3 * c];
     const double vref_z = -(centres->com[3 * c + 2] - zlo) * vwall / Lz;
     const double vtra =
         std::sqrt(vc[0] * vc[0] + vc[1] * vc[1] + (vc[2] - vref_z) * (vc[2] - vref_z));
     const double inertia = 0.4 * centres->mass[c] * r_agg * r_agg;
-    const double vrot = r_agg * std::sqrt(krot[c] / (0.5 * inertia));
+    const double *row = &sums[NS * c];
+    const double vrot = r_agg * std::sqrt(row[0] / (0.5 * inertia));
+    const double vrigid = r_agg * std::sqrt(rigid_rotation_energy(row + 1, row + 4) /
+                                            (0.5 * inertia));
     array[c][0] = vtra;
     array[c][1] = vrot;
+    array[c][2] = vrigid;
     sum_tra += vtra * vtra;
     sum_rot += vrot * vrot;
+    sum_rigid += vrigid * vrigid;
     nagg++;
   }
   vector[0] = nagg ? std::sqrt(sum_tra / nagg) : 0.0;
   vector[1] = nagg ? std::sqrt(sum_rot / nagg) : 0.0;
   const double tau = wall->squeeze_tau();
   vector[2] = tau > 0.0 ? 2.0 * M_PI * r_agg / tau : 0.0;
+  vector[3] = nagg ? std::sqrt(sum_rigid / nagg) : 0.0;
 }
 
 void ComputeAggVelocity::compute_vector()

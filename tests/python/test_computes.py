@@ -140,7 +140,7 @@ def test_rigid_rotation_and_affine_motion():
         thermo_style custom step c_vel[1] c_vel[2] c_vel[3]
         run 0
         """)
-    a = array(lmp, "vel", 2, 2)
+    a = array(lmp, "vel", 2, 3)
     v = compute_vector(lmp, "vel")
     # by the definition: K_rot = 6 * m (omega rho)^2 / 2, I = 2/5 (6 m) r_agg^2
     krot = 6 * 0.5 * MASS * (omega * rho) ** 2

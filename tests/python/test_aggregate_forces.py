@@ -1,0 +1,199 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
+"""compute agg/contact forces yes: the force between aggregates in a pile,
+summed from the grain contacts across each pair, against what LAMMPS's own
+force arrays give independently (the net pair force on an aggregate's
+grains is the sum of the forces the other aggregates exert on it: its
+internal contacts cancel), on 1 and 2 ranks and through periodic images;
+and the rigid-body rotation of compute agg/velocity on motions whose
+answer is known."""
+import os
+
+import numpy as np
+import pytest
+
+from aggjkr.readers import compute_vector
+from conftest import ICE_FILE, MASS, run_lmp
+from test_computes import BOX, RAGG, add_aggregate, array, ring
+
+# the pile of test_computes.test_mpi_matches_serial_on_a_pile, squeezed by
+# a third so that grains of neighbouring aggregates press on each other,
+# written to a restart file; the measurement then reads that one state on
+# 1 or 2 ranks (or shifted across the periodic boundaries) without the
+# walls, so that 'run 0' leaves the pair's forces alone in f
+SQUEEZE = """
+units si
+atom_style sphere
+boundary p p f
+fix mol all property/atom mol ghost yes
+read_data {data} fix mol NULL Molecules
+comm_modify vel yes
+neighbor 2e-8 bin
+pair_style aggjkr
+pair_coeff * * {ice} ice
+fix walls all wall/aggjkr zlo 0 zhi $(zhi:%.17g) squeeze exp 2e-7
+fix nve all nve
+timestep 2e-11
+run {steps}
+write_restart {restart}
+"""
+MEASURE = """
+units si
+read_restart {restart}
+fix mol all property/atom mol ghost yes
+comm_modify vel yes
+neighbor 2e-8 bin
+pair_style aggjkr
+pair_coeff * * {ice} ice
+{shift}
+compute chunk all chunk/atom molecule
+compute com all com/chunk chunk
+compute cont all agg/contact chunk {R} forces yes
+fix com all ave/time 1 1 1 c_com[*] mode vector file com.txt format " %.17g"
+thermo_style custom step c_cont[1] c_cont[4] c_cont[5]
+dump agg all local 1 aggforces.dump c_cont[1] c_cont[2] c_cont[3] c_cont[4] c_cont[5] &
+     c_cont[6] c_cont[7] c_cont[8] c_cont[9]
+dump_modify agg format float %.17g
+dump grains all custom 1 grains.dump id mol fx fy fz
+dump_modify grains format float %.17g
+run 0
+print "VALUES $(c_cont[1]) $(c_cont[4]:%.17g) $(c_cont[5])"
+"""
+STEPS = 4000     # L_z down by 33%
+
+
+def local_rows(path):
+    lines = open(path).read().splitlines()
+    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ENTRIES")) + 1
+    return np.loadtxt(lines[start:], ndmin=2)
+
+
+def grain_rows(path):
+    lines = open(path).read().splitlines()
+    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
+    a = np.loadtxt(lines[start:], ndmin=2)
+    return a[np.argsort(a[:, 0])]
+
+
+@pytest.fixture(scope="module")
+def squeezed(tmp_path_factory, pile10):
+    w = tmp_path_factory.mktemp("squeezed")
+    restart = str(w / "squeezed.restart")
+    rc, out = run_lmp(SQUEEZE.format(data=pile10, ice=ICE_FILE, steps=STEPS, restart=restart),
+                      str(w), 1)
+    assert rc == 0, out
+    return restart
+
+
+def measure(tmp_path, restart, name, ranks, shift=""):
+    w = tmp_path / name
+    os.makedirs(w)
+    deck = MEASURE.format(restart=restart, ice=ICE_FILE, R=1.1e-6, shift=shift)
+    rc, out = run_lmp(deck, str(w), ranks)
+    assert rc == 0, out
+    values = [float(x) for x in out.split("VALUES ")[1].split()[:3]]
+    # fix ave/time mode vector: a "step rows" line, then "row x y z" rows
+    com = np.array([[float(x) for x in l.split()] for l in open(w / "com.txt")
+                    if not l.startswith("#") and len(l.split()) == 4])
+    return values, local_rows(str(w / "aggforces.dump")), grain_rows(str(w / "grains.dump")), com
+
+
+def test_aggregate_forces_match_the_grain_forces_on_ranks_and_images(tmp_path, squeezed):
+    (n, stress, outside), rows, grains, com = measure(tmp_path, squeezed, "n1", 1)
+    assert n == len(rows) and n >= 4
+    # every aggregate pair in grain contact is in the list (the computes'
+    # R = 1.1 r_agg), so the identity below is complete
+    assert outside == 0
+    nagg = int(grains[:, 1].max())
+    net = np.zeros((nagg + 1, 3))
+    for m in range(1, nagg + 1):
+        net[m] = grains[grains[:, 1] == m, 2:5].sum(axis=0)
+    from_rows = np.zeros((nagg + 1, 3))
+    for r in rows:
+        i, j, f = int(r[0]), int(r[1]), r[5:8]
+        from_rows[i] += f
+        from_rows[j] -= f
+    scale = np.abs(net).max()
+    assert scale > 0 and np.abs(rows[:, 5:8]).max() > 0.01 * scale
+    np.testing.assert_allclose(from_rows[1:], net[1:], rtol=0, atol=1e-9 * scale)
+    # F_n is the force's component along the line from J's centre to I's,
+    # d_agg long; and a squeezed pile pushes its aggregates apart overall
+    centres = com[:, 1:4]          # fix ave/time rows: chunk, x, y, z
+    L = 5 * 1e-6
+    for r in rows:
+        u = centres[int(r[0]) - 1] - centres[int(r[1]) - 1]
+        u[:2] -= L * np.round(u[:2] / L)
+        assert np.linalg.norm(u) == pytest.approx(r[2], rel=1e-9)
+        assert r[8] == pytest.approx(np.dot(r[5:8], u) / r[2], rel=1e-9, abs=1e-12 * scale)
+    assert np.sum(rows[:, 8]) > 0 and np.count_nonzero(rows[:, 8]) >= 3
+    # the stress sum from the rows: F_z l_z per pair
+    branch_z = np.array([centres[int(r[0]) - 1, 2] - centres[int(r[1]) - 1, 2] for r in rows])
+    assert stress == pytest.approx(np.sum(rows[:, 7] * branch_z), rel=1e-9)
+
+    # 2 ranks, and the whole pile shifted across the periodic boundaries:
+    # the same pairs and forces
+    for name, ranks, shift in (("n2", 2, ""),
+                               ("shift", 1, "run 0 post no\ndisplace_atoms all move 2.3e-6 1.7e-6 0 units box")):
+        (n2, stress2, outside2), rows2, _, _ = measure(tmp_path, squeezed, name, ranks, shift)
+        assert (n2, outside2) == (n, outside)
+        np.testing.assert_array_equal(rows2[:, :2], rows[:, :2])
+        np.testing.assert_allclose(rows2[:, 5:9], rows[:, 5:9], rtol=0, atol=1e-9 * scale)
+        assert stress2 == pytest.approx(stress, rel=1e-8)
+
+
+def test_aggregate_forces_need_ghost_molecule_ids():
+    """A fix property/atom with 'ghost yes' that does not hold mol does not
+    make the molecule IDs of ghosts valid (issue: agg/coordination accepted
+    it); the check compares the communicated IDs."""
+    from conftest import new_lammps
+    lmp = new_lammps()
+    lmp.commands_string(BOX.replace("fix prop all property/atom mol ghost yes",
+                                    "fix prop all property/atom mol\n"
+                                    "fix other all property/atom d_extra ghost yes"))
+    c1 = np.array([0.05e-6, 2e-6, 1.5e-6])
+    t = add_aggregate(lmp, 1, 1, c1, [(0, 0, 0)])
+    # grain 2 of another aggregate touches grain 1 through the periodic boundary
+    add_aggregate(lmp, t, 2, c1 + [-1.99e-7, 0, 0], [(0, 0, 0)])
+    lmp.commands_string(f"compute chunk all chunk/atom molecule\n"
+                        f"compute cont all agg/contact chunk {RAGG} forces yes\n"
+                        "thermo_style custom step c_cont[4]")
+    with pytest.raises(Exception) as err:
+        lmp.command("run 0")
+    lmp.close()
+    assert "molecule IDs of ghost atoms" in str(err.value), str(err.value)
+
+
+def test_rigid_body_rotation():
+    """Aggregate 1 spins as a rigid body: its rigid-body rotation speed is
+    the paper's V_rot. Aggregate 2 breathes (every grain moves radially):
+    all its motion about the centre is vibration, the rigid part is zero."""
+    from conftest import new_lammps
+    lmp = new_lammps()
+    lmp.commands_string(BOX)
+    omega, rho = 2.0e6, 0.5e-6
+    c1 = np.array([1e-6, 1e-6, 1.5e-6])
+    # a ring plus two grains on the axis, so the inertia tensor is regular
+    offsets = ring(6, rho) + [(0, 0, 0.3e-6), (0, 0, -0.3e-6)]
+    t = 1
+    for off in offsets:
+        t = add_aggregate(lmp, t, 1, c1, [off], (-omega * off[1], omega * off[0], 0.0))
+    c2 = np.array([3e-6, 3e-6, 2.5e-6])
+    for off in offsets:
+        t = add_aggregate(lmp, t, 2, c2, [off], tuple(3e5 * np.array(off)))
+    lmp.commands_string(f"""
+        fix walls all wall/aggjkr zlo 0 zhi 4e-6
+        compute chunk all chunk/atom molecule
+        compute vel all agg/velocity chunk walls {RAGG}
+        thermo_style custom step c_vel[2] c_vel[4]
+        run 0
+        """)
+    a = array(lmp, "vel", 2, 3)
+    v = compute_vector(lmp, "vel")
+    inertia = 0.4 * len(offsets) * MASS * RAGG ** 2
+    krot = 6 * 0.5 * MASS * (omega * rho) ** 2
+    vrot = RAGG * np.sqrt(krot / (0.5 * inertia))
+    assert a[0, 1] == pytest.approx(vrot, rel=1e-9)
+    assert a[0, 2] == pytest.approx(vrot, rel=1e-9)
+    assert a[1, 1] > 0.1 * vrot
+    assert a[1, 2] == pytest.approx(0.0, abs=1e-6 * a[1, 1])
+    assert v[3] == pytest.approx(np.sqrt((a[0, 2] ** 2 + a[1, 2] ** 2) / 2), rel=1e-12)
+    lmp.close()
