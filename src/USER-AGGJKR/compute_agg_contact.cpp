@@ -32,6 +32,7 @@ static constexpr double RAD2DEG = 180.0 / M_PI;
 
 ComputeAggContact::ComputeAggContact(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), centres(nullptr), pair(nullptr), nbins(9), forces(false),
+    ghosts_checked(false),
     stress_sum(0.0), outside_pairs(0.0), nlocal_rows(0)
 {
   const std::string usage =
@@ -82,6 +83,7 @@ ComputeAggContact::~ComputeAggContact()
 void ComputeAggContact::init()
 {
   centres->init();
+  ghosts_checked = false;
   if (!forces) return;
   pair = dynamic_cast<PairAggJKR *>(force->pair_match("^aggjkr", 0));
   if (!pair)
@@ -137,7 +139,10 @@ void ComputeAggContact::sum_forces()
   FixNeighHistory *hist = pair->history_fix();
   if (!list || !hist || !hist->firstflag)
     error->all(FLERR, "Compute agg/contact forces yes needs a force evaluation first (run 0)");
-  check_ghost_molecules(lmp, "Compute agg/contact forces yes");
+  if (!ghosts_checked) {
+    check_ghost_molecules(lmp, "Compute agg/contact forces yes");
+    ghosts_checked = true;
+  }
 
   // aggregate (chunk) of each molecule ID, known on every rank: ghosts have
   // molecule IDs, not chunk indices

@@ -39,6 +39,7 @@ class ComputeAggContact : public Compute {
   double r_agg, dmax;
   int nbins;
   bool forces;    // 'forces yes': sum the grain contacts between aggregates
+  bool ghosts_checked;    // ghosts' molecule IDs found communicated in this run
   struct Pair {
     int i, j;                // aggregates (chunk IDs), i < j
     double d, delta, theta;

@@ -5,6 +5,7 @@
 
 #include "compute_agg_coordination.h"
 
+#include "aggjkr_aggregates.h"
 #include "aggjkr_compat.h"
 #include "atom.h"
 #include "comm.h"
@@ -21,7 +22,7 @@
 using namespace LAMMPS_NS;
 
 ComputeAggCoordination::ComputeAggCoordination(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), pair(nullptr), nmax(0), z(nullptr)
+    Compute(lmp, narg, arg), pair(nullptr), nmax(0), z(nullptr), ghosts_checked(false)
 {
   if (narg != 3) error->all(FLERR, "Illegal compute agg/coordination command: it takes no arguments");
   if (!atom->molecule_flag)
@@ -47,20 +48,9 @@ ComputeAggCoordination::~ComputeAggCoordination()
 
 void ComputeAggCoordination::init()
 {
-  // <Z_agg> compares the molecule IDs of contacts whose partner is a ghost:
-  // they must be communicated (molecular atom styles do; fix property/atom
-  // only with 'ghost yes', which registers it for border communication)
-  if (atom->molecular == 0) {
-    bool ghosts = false;
-    for (int k = 0; k < atom->nextra_border; k++)
-      if (utils::strmatch(modify->fix[atom->extra_border[k]]->style, "^property/atom"))
-        ghosts = true;
-    if (!ghosts)
-      error->all(FLERR,
-                 "Compute agg/coordination needs the molecule IDs of ghost atoms: define the "
-                 "fix property/atom that holds them with 'ghost yes', e.g. 'fix mol all "
-                 "property/atom mol ghost yes'");
-  }
+  // <Z_agg> compares the molecule IDs of contacts whose partner is a
+  // ghost: checked once per run, at the first count (ghosts exist then)
+  ghosts_checked = false;
   pair = dynamic_cast<PairAggJKR *>(force->pair_match("^aggjkr", 0));
   if (!pair)
     error->all(FLERR,
@@ -85,6 +75,10 @@ void ComputeAggCoordination::count()
   FixNeighHistory *hist = pair->history_fix();
   if (!list || !hist || !hist->firstflag)
     error->all(FLERR, "Compute agg/coordination needs a force evaluation first (run 0)");
+  if (!ghosts_checked) {
+    check_ghost_molecules(lmp, "Compute agg/coordination");
+    ghosts_checked = true;
+  }
   const tagint *mol = atom->molecule;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;

@@ -32,6 +32,7 @@ class ComputeAggCoordination : public Compute {
   class PairAggJKR *pair;
   int nmax;
   double **z;          // per atom: contacts, contacts within the aggregate
+  bool ghosts_checked; // ghosts' molecule IDs found communicated in this run
   void count();
 };
 

@@ -140,9 +140,10 @@ def test_aggregate_forces_match_the_grain_forces_on_ranks_and_images(tmp_path, s
         assert stress2 == pytest.approx(stress, rel=1e-8)
 
 
-def test_aggregate_forces_need_ghost_molecule_ids():
+@pytest.mark.parametrize("compute", [f"agg/contact chunk {RAGG} forces yes", "agg/coordination"])
+def test_computes_need_ghost_molecule_ids(compute):
     """A fix property/atom with 'ghost yes' that does not hold mol does not
-    make the molecule IDs of ghosts valid (issue: agg/coordination accepted
+    make the molecule IDs of ghosts valid (agg/coordination used to accept
     it); the check compares the communicated IDs."""
     from conftest import new_lammps
     lmp = new_lammps()
@@ -154,8 +155,8 @@ def test_aggregate_forces_need_ghost_molecule_ids():
     # grain 2 of another aggregate touches grain 1 through the periodic boundary
     add_aggregate(lmp, t, 2, c1 + [-1.99e-7, 0, 0], [(0, 0, 0)])
     lmp.commands_string(f"compute chunk all chunk/atom molecule\n"
-                        f"compute cont all agg/contact chunk {RAGG} forces yes\n"
-                        "thermo_style custom step c_cont[4]")
+                        f"compute cont all {compute}\n"
+                        "thermo_style custom step c_cont[1]")
     with pytest.raises(Exception) as err:
         lmp.command("run 0")
     lmp.close()
