@@ -149,7 +149,10 @@ def test_report_writes_every_figure_and_table(tmp_path):
     x, y = drawn["Z"].series[r"$20(\phi-\phi_3)$, $\phi_3$ = 0.247"]
     np.testing.assert_allclose(y, 20 * (x - (0.3 - 0.02 * 32 / 12)))
     names = sorted(os.listdir(out))
-    assert names == sorted([f + ".png" for f in pile_report.FIGURES] + ["summary.md"])
+    # and the model's figures that need no aggregate-force measurements
+    # (a run without forces.txt has none of the other three)
+    assert names == sorted([f + ".png" for f in pile_report.FIGURES + ("model_stages", "energy")]
+                           + ["summary.md"])
     text = (out / "summary.md").read_text()
     assert "tau = 2.5e-05 s" in text
     assert "| 0.6 |" in text and "not reached" not in text.split("| 1.2 |")[0]
@@ -214,7 +217,8 @@ def test_committed_run_reached_stage_3_and_redraws(tmp_path):
     run = pile.Run(results)
     assert run.curve["phi"][-1] >= 0.65
     drawn = pile_report.report(results, 12, str(tmp_path / "figs"))
-    assert sorted(drawn) == sorted(list(pile_report.FIGURES) + ["summary"])
+    assert sorted(drawn) == sorted(list(pile_report.FIGURES) + ["model_stages", "energy",
+                                                                  "summary"])
 
 
 def make_pair(d, change):
@@ -300,4 +304,5 @@ def test_committed_friction_pair_is_one_squeeze_and_redraws(tmp_path):
     assert not [l for l in lines if "not reached" in l]
     for name in ("none", "wada"):
         drawn = pile_report.report(os.path.join(base, name), 10, str(tmp_path / name))
-        assert sorted(drawn) == sorted(list(pile_report.FIGURES) + ["summary"])
+        assert sorted(drawn) == sorted(list(pile_report.FIGURES) + ["model_stages", "energy",
+                                                                  "summary"])

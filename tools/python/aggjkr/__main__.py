@@ -8,8 +8,11 @@
                                     the compression-curve model, shaded below the
                                     dynamic pressure of an exp squeeze (tau) or of
                                     a constant-speed one (v_wall)
-  pile-report DIR --r-agg N --out OUTDIR   the paper's figure set and a summary
-                                    table from a run of examples/pile-compression
+  pile-report DIR --r-agg N --out OUTDIR [--seeds DIR ...] [--single CSV ...]
+                                    the paper's figure set and a summary table
+                                    from a run of examples/pile-compression; the
+                                    runs (seeds) against the model, its force
+                                    law fitted to the single aggregates given
   pile-compare --without DIR --with DIR --r-agg N --out PNG
                                     two pile runs of the same squeeze without and
                                     with friction: pressure, <Z_str>, <delta_agg>
@@ -75,6 +78,9 @@ def main(argv=None):
     s.add_argument("dir")
     s.add_argument("--r-agg", type=float, required=True)
     s.add_argument("--out", required=True)
+    s.add_argument("--seeds", nargs="+", default=(), help="runs of other seeds, same r_agg")
+    s.add_argument("--single", nargs="+", default=(),
+                   help="single-aggregate force.csv files of this r_agg (the model's force law)")
     s = sub.add_parser("pile-compare")
     s.add_argument("--without", required=True)
     s.add_argument("--with", dest="with_", required=True)
@@ -115,7 +121,8 @@ def main(argv=None):
             print(f"wrote {a.out}")
         elif a.cmd == "pile-report":
             from . import pile_report
-            for path in pile_report.report(a.dir, a.r_agg, a.out).values():
+            written = pile_report.report(a.dir, a.r_agg, a.out, seeds=a.seeds, single=a.single)
+            for path in written.values():
                 print(f"wrote {path}")
         elif a.cmd == "pile-compare":
             from . import pile_compare

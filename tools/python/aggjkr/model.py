@@ -133,13 +133,32 @@ def delta_agg(phi_str, r_agg, params=None, **kw):
 
 
 def P_S2(phi_str, r_agg, params=None, **kw):
+    """Stage 2 with the paper's structure laws <Z_str>(phi_str), <delta_agg>(phi_str)."""
+    p = _p(params, kw)
+    s = np.asarray(phi_str, dtype=float)
+    return P_S2_of_structure(s, Z_str(s, p), delta_agg(s, r_agg, p), r_agg, p)
+
+
+def P_S2_of_structure(phi_str, Z, delta, r_agg, params=None, **kw):
+    """Stage 2 at a given mean aggregate coordination Z and overlap delta
+    (a pile's own, measured): c2 Z F_agg(delta) / (4 pi r_agg^2)
+    (2 r_agg - delta) / (2 r_agg) phi_str."""
     p = _p(params, kw)
     s = np.asarray(phi_str, dtype=float)
     r_agg = np.asarray(r_agg, dtype=float)
-    d = delta_agg(s, r_agg, p)
+    d = np.asarray(delta, dtype=float)
     F = aggregate_force(d, r_agg, p)
-    return (p.c2 * Z_str(s, p) * F / (4.0 * np.pi * r_agg ** 2)
+    return (p.c2 * np.asarray(Z, dtype=float) * F / (4.0 * np.pi * r_agg ** 2)
             * (2.0 * r_agg - d) / (2.0 * r_agg) * s)
+
+
+def with_force_law(params, r_agg, k, Fmax):
+    """Params whose section-4 law gives k_agg = k and F_max = Fmax at r_agg
+    (e.g. fitted to single aggregates of that size), keeping the scalings
+    k ∝ r_agg and F_max ∝ r_agg^2 elsewhere."""
+    p = params or DEFAULT
+    scale = float(r_agg) / (32.0 * p.r)
+    return p.with_(k32=float(k) / scale, F32=float(Fmax) / scale ** 2)
 
 
 # ---------------------------------------------------------------- stage 3

@@ -30,11 +30,20 @@ from . import model
 from .readers import FormatError, read_ave_time, read_ave_time_vector
 
 CURVE_COLUMNS = ("step", "time", "L_z", "phi", "P_top", "P_bottom", "Z_str", "delta_agg",
-                 "V_tra", "V_rot", "V_ch", "Z", "Z_agg")
+                 "V_tra", "V_rot", "V_ch", "Z", "Z_agg", "V_rot_rigid", "sigma_zz")
+# runs of the deck before it wrote the rigid-body rotation and the contact
+# stress have the first 13 columns; those two read as nan
+CURVE_COLUMNS_OLD = CURVE_COLUMNS[:13]
 TOTALS_COLUMNS = ("step", "formed", "broken", "E_damp", "E_break", "W_top", "E_damp_wall",
                   "E_break_wall", "imbalance_after", "imbalance_before")
 ANGLE_COLUMNS = ("row", "theta1", "theta2", "fraction", "isotropic", "delta_grid", "cdf")
 CONTACT_COLUMNS = ("I", "J", "d_agg", "delta_agg", "angle")
+# compute agg/contact ... forces yes: the force on I from J and its part
+# along the line between the centres (positive: pushing apart)
+FORCE_COLUMNS = CONTACT_COLUMNS + ("Fx", "Fy", "Fz", "F_n")
+# forces.txt of examples/pile-compression/in.aggregate-forces
+FORCES_TXT_COLUMNS = ("step", "phi", "L_z", "P_top", "P_bottom", "sigma_zz", "contacts",
+                      "outside_pairs", "V_rot", "V_rot_rigid", "pair_energy", "wall_energy")
 
 
 def _positional(path, table, names):
@@ -61,7 +70,13 @@ def _need(path):
 
 
 def read_curve(path):
-    return _positional(path, read_ave_time(_need(path)), CURVE_COLUMNS)
+    table = read_ave_time(_need(path))
+    if len(table) == len(CURVE_COLUMNS_OLD):
+        out = _positional(path, table, CURVE_COLUMNS_OLD)
+        for name in CURVE_COLUMNS[len(CURVE_COLUMNS_OLD):]:
+            out[name] = np.full(len(out["step"]), np.nan)
+        return out
+    return _positional(path, table, CURVE_COLUMNS)
 
 
 def read_totals(path):
@@ -127,14 +142,42 @@ def read_dump(path):
 
 
 def read_contacts(path):
-    """[(step, {'I','J','d_agg','delta_agg','angle'})], one entry per step."""
+    """[(step, {'I','J','d_agg','delta_agg','angle'[, 'Fx','Fy','Fz','F_n']})],
+    one entry per step: compute agg/contact's local rows (with forces yes
+    the four force columns too)."""
     seen = {}
     for step, _, table in read_dump(path):
         cols = list(table)
-        if len(cols) != len(CONTACT_COLUMNS):
-            raise FormatError(f"{path}: {len(cols)} columns, expected {CONTACT_COLUMNS}")
-        seen[step] = {n: table[c] for n, c in zip(CONTACT_COLUMNS, cols)}
+        names = {len(CONTACT_COLUMNS): CONTACT_COLUMNS, len(FORCE_COLUMNS): FORCE_COLUMNS}
+        if len(cols) not in names:
+            raise FormatError(f"{path}: {len(cols)} columns, expected {CONTACT_COLUMNS} "
+                              f"or {FORCE_COLUMNS}")
+        seen[step] = {n: table[c] for n, c in zip(names[len(cols)], cols)}
     return sorted(seen.items())
+
+
+def read_forces(directory):
+    """The aggregate-force measurements of a run directory, if any
+    (aggregate-forces.sh): (forces.txt as {column: array} in step order,
+    {step: contact rows with forces}); (None, {}) where there are none."""
+    path = os.path.join(directory, "forces.txt")
+    if not os.path.exists(path):
+        return None, {}
+    rows = [[float(x) for x in l.split()] for l in open(path) if l.strip() and l[0] != "#"]
+    if not rows or any(len(r) != len(FORCES_TXT_COLUMNS) for r in rows):
+        raise FormatError(f"{path}: rows do not match the columns {FORCES_TXT_COLUMNS}")
+    a = np.array(rows)
+    a = a[np.argsort(a[:, 0], kind="stable")]
+    table = {n: a[:, k] for k, n in enumerate(FORCES_TXT_COLUMNS)}
+    dumps = {}
+    for p in glob.glob(os.path.join(directory, "aggforces.*.dump*")):
+        m = re.match(r"aggforces\.(\d+)\.dump(\.gz)?$", os.path.basename(p))
+        if m:
+            for step, t in read_contacts(p):
+                if "F_n" not in t:
+                    raise FormatError(f"{p}: no force columns (compute agg/contact ... forces yes)")
+                dumps[step] = t
+    return table, dict(sorted(dumps.items()))
 
 
 def snapshot_files(directory):
@@ -186,9 +229,40 @@ class Run:
         """Top-wall speed -dL_z/dt from the rows themselves (any squeeze)."""
         return -np.gradient(self.curve["L_z"], self.curve["time"])
 
+    def solid_height(self, phi_agg):
+        """Height of the pile at phi_str = 1, L_z phi / phi_agg (metres): the
+        same at every row of a pile between walls (a check of the file)."""
+        return float(np.median(self.curve["L_z"] * self.curve["phi"] / phi_agg))
+
+    def box_area(self):
+        """L_x L_y from the first snapshot's box."""
+        if not self.snapshots:
+            raise FormatError(f"{self.directory}: no snapshot.STEP.dump for the box size")
+        box = read_dump(next(iter(self.snapshots.values())))[0][1]
+        return float((box[0, 1] - box[0, 0]) * (box[1, 1] - box[1, 0]))
+
     def tau(self):
         """tau of an exp squeeze from L_z(t) (a straight line in log L_z)."""
         return model.exp_squeeze_tau(self.curve["time"], self.curve["L_z"])
+
+
+# The paper's pile (200 aggregates, L_x = 12 r_agg) is 5.82 r_agg high at
+# phi_str = 1, about three aggregates deep. Below 5 r_agg (2.5 diameters) a
+# pile is one or two interleaved layers in stage 2, where the mean-field
+# P_S2 (contacts all round each aggregate) does not apply.
+THIN_PILE_HEIGHT = 5.0
+
+
+def thin_pile_warning(run, r_agg, phi_agg):
+    """A warning line when the pile is thinner than the paper's aspect, else None."""
+    h = run.solid_height(phi_agg) / r_agg
+    if h >= THIN_PILE_HEIGHT:
+        return None
+    return (f"warning: this pile is {h:.2f} r_agg high at phi_str = 1 ({h / 2:.2f} aggregate "
+            f"diameters; the paper's 200 aggregates in 12 r_agg: 5.82 r_agg). Below "
+            f"{THIN_PILE_HEIGHT:g} r_agg stage 2 is one or two layers of aggregates on the walls, "
+            "where the mean-field P_S2 does not apply; build piles with aggjkr-build pile "
+            "--n-agg paper (N_agg = 200/144 box^2)")
 
 
 def nearest(values, targets):

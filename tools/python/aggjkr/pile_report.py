@@ -9,6 +9,7 @@ of them are done, so a bad input leaves no partial figure set.
 """
 import os
 import shutil
+import sys
 import tempfile
 
 import matplotlib
@@ -19,9 +20,9 @@ import numpy as np  # noqa: E402
 from matplotlib.collections import PatchCollection  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
-from . import model, plots  # noqa: E402
+from . import model, pile_model, plots  # noqa: E402
 from .pile import (Run, first_crossing, mean_pressure, nearest, pressure_table,  # noqa: E402
-                   read_snapshot, rotation_drop)
+                   read_snapshot, rotation_drop, thin_pile_warning)
 
 # phi of the paper's snapshot figures (Figs. 4, 5: initial, 0.160, 0.292,
 # 0.532) and of its phi_sect(z) figure (Fig. 6); phi_str of its delta_agg
@@ -244,7 +245,12 @@ def summary(run, r_agg, p):
     s = c["phi"] / p.phi_agg
     lines = [f"r_agg = {r_agg / p.r:.0f} r, tau = {run.tau():.4g} s (from L_z(t)), "
              f"phi {c['phi'][0]:.4f} -> {c['phi'][-1]:.4f}, {int(c['step'][-1])} steps, "
-             f"t = {c['time'][-1]:.4g} s", "",
+             f"t = {c['time'][-1]:.4g} s, solid height at phi_str = 1: "
+             f"{run.solid_height(p.phi_agg) / r_agg:.3f} r_agg", ""]
+    thin = thin_pile_warning(run, r_agg, p.phi_agg)
+    if thin:
+        lines += [f"**{thin}**", ""]
+    lines += [
              "Pressures: means over the rows within +-5% of each phi_str; the model "
              "averaged over the same rows.", "",
              "| phi_str | P_top (Pa) | P_bottom (Pa) | model P (Pa) | stage | measured/model |",
@@ -277,12 +283,21 @@ def summary(run, r_agg, p):
     return lines
 
 
-def report(directory, r_agg_r, outdir, params=None):
+def report(directory, r_agg_r, outdir, params=None, seeds=(), single=()):
     """Write every figure and summary.md into outdir; return {name: path}
-    (plots.Plotted: each figure's curves in .series)."""
+    (plots.Plotted: each figure's curves in .series). seeds: further run
+    directories of the same r_agg (other seeds), averaged with this one in
+    the comparison with the model; single: single-aggregate force.csv files
+    of this r_agg, whose fitted k_agg and F_max the model's stage 2 uses (the
+    paper's scaled laws without them)."""
     p = params or model.DEFAULT
     r_agg = r_agg_r * p.r
     run = Run(directory)
+    others = [Run(d, require_all=False) for d in seeds]
+    law = pile_model.ForceLaw(r_agg, single, p)
+    thin = thin_pile_warning(run, r_agg, p.phi_agg)
+    if thin:
+        print(f"pile-report: {directory}: {thin}", file=sys.stderr)
     for st in run.snapshots.values():   # every snapshot read before drawing
         read_snapshot(st)
     parent = os.path.dirname(os.path.abspath(outdir)) or "."
@@ -302,8 +317,14 @@ def report(directory, r_agg_r, outdir, params=None):
             "cross_sections": fig_cross_sections(run, p, f("cross_sections")),
             "snapshots": fig_snapshots(run, p, f("snapshots")),
         }
+        # the model's tests: drawn where the runs have what they need
+        for name, draw in pile_model.FIGURES.items():
+            got = draw(f(name), [run] + others, law)
+            if got is not None:
+                drawn[name] = got
+        lines = summary(run, r_agg, p) + [""] + pile_model.summary([run] + others, law)
         with open(os.path.join(scratch, "summary.md"), "w") as fh:
-            fh.write("\n".join(summary(run, r_agg, p)) + "\n")
+            fh.write("\n".join(lines) + "\n")
         os.makedirs(outdir, exist_ok=True)
         written = {}
         for name in sorted(os.listdir(scratch)):

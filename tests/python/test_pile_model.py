@@ -1,0 +1,75 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
+"""aggjkr.pile_model: pile runs against the model, on runs written from
+known curves (test_pile_report's writers) whose pressures are set multiples
+of the model's, and on single-aggregate curves of a known force law."""
+import numpy as np
+import pytest
+
+from aggjkr import model, pile, pile_model
+from test_pile_report import R_AGG, curve_rows, make_run
+
+P = model.DEFAULT
+K, FMAX = 1.1, 0.6e-6        # a force law unlike the paper's scaled one (1.88 N/m, 0.70 uN)
+
+
+def single_csv(path, k=K, Fmax=FMAX, tau=1e-4):
+    """force.csv of a single aggregate squeezed as L_z = 2 r_agg exp(-t/tau),
+    F = the section-4 law with this k and F_max."""
+    t = np.linspace(0, tau * np.log(2 * R_AGG / (2 * R_AGG - 11 * P.r)), 600)
+    dw = 2 * R_AGG * (1 - np.exp(-t / tau))
+    F = model.aggregate_force(dw, R_AGG, k=k, Fmax=Fmax)
+    with open(path, "w") as f:
+        f.write("step,time,delta_wall,F_top,F_bottom,Z_agg\n")
+        for n, (a, b, c) in enumerate(zip(t, dw, F)):
+            f.write(f"{n},{a:.10g},{b:.10g},{c:.10g},{c:.10g},8.0\n")
+    return str(path)
+
+
+def test_structure_form_and_force_law():
+    s = np.linspace(0.5, 1.3, 9)
+    np.testing.assert_allclose(
+        model.P_S2_of_structure(s, model.Z_str(s), model.delta_agg(s, R_AGG), R_AGG),
+        model.P_S2(s, R_AGG), rtol=1e-12)
+    p = model.with_force_law(P, R_AGG, K, FMAX)
+    assert model.k_agg(R_AGG, p) == pytest.approx(K, rel=1e-12)
+    assert model.F_max(R_AGG, p) == pytest.approx(FMAX, rel=1e-12)
+
+
+def test_force_law_from_single_aggregates(tmp_path):
+    law = pile_model.ForceLaw(R_AGG, [single_csv(tmp_path / "r12-s1.csv"),
+                                      single_csv(tmp_path / "r12-s2.csv", k=1.3)])
+    assert law.k == pytest.approx(1.2, rel=0.02)
+    assert law.F == pytest.approx(FMAX, rel=0.02)
+    with pytest.raises(ValueError, match="not 16 r"):
+        pile_model.ForceLaw(16 * P.r, [single_csv(tmp_path / "r12-s3.csv")])
+
+
+def stage2_run(d, factor, law):
+    """A run whose pressure is factor x P_S2 of the law (the paper's
+    structure laws in its columns)."""
+    d.mkdir()
+    rows = curve_rows()
+    s = rows[:, 3] / P.phi_agg
+    P2 = model.P_S2(s, R_AGG, law.params)
+    rows[:, 4] = rows[:, 5] = factor * P2
+    make_run(d, rows)
+    return pile.Run(str(d))
+
+
+def test_comparison_and_implied_c2(tmp_path):
+    law = pile_model.ForceLaw(R_AGG, [single_csv(tmp_path / "r12-s1.csv")])
+    runs = [stage2_run(tmp_path / "a", 2.0, law), stage2_run(tmp_path / "b", 3.0, law)]
+    rows = {r["s0"]: r for r in pile_model.comparison(runs, law)}
+    for s0 in (0.8, 1.0, 1.2):
+        r = rows[s0]
+        assert r["n"] == 2
+        assert r["P"] / r["S2"] == pytest.approx(2.5, rel=1e-6)
+        assert r["P_sd"] / r["S2"] == pytest.approx(np.std([2, 3], ddof=1), rel=1e-6)
+        assert r["S2_own"] == pytest.approx(r["S2"], rel=1e-9)   # own columns = the laws
+    c = pile_model.implied_constants(runs, law)
+    # geometric mean of 2 and 3, times the paper's c2 = 1.2
+    assert c["c2"].values["c2"] == pytest.approx(1.2 * np.sqrt(6), rel=1e-3)
+    assert c["c2_own"] == pytest.approx(1.2 * np.sqrt(6), rel=1e-3)
+    text = "\n".join(pile_model.summary(runs, law))
+    assert "| 1 | " in text and "(2) |" in text
+    assert f"{1.2 * np.sqrt(6):.3g}" in text
