@@ -85,7 +85,7 @@ void ComputeAggContact::init()
   centres->init();
   ghosts_checked = false;
   if (!forces) return;
-  pair = dynamic_cast<PairAggJKR *>(force->pair_match("^aggjkr", 0));
+  pair = PairAggJKR::instance(lmp, "Compute agg/contact forces yes");
   if (!pair)
     error->all(FLERR,
                "Compute agg/contact forces yes sums the grain contacts of pair_style aggjkr, "

@@ -51,7 +51,7 @@ void ComputeAggCoordination::init()
   // <Z_agg> compares the molecule IDs of contacts whose partner is a
   // ghost: checked once per run, at the first count (ghosts exist then)
   ghosts_checked = false;
-  pair = dynamic_cast<PairAggJKR *>(force->pair_match("^aggjkr", 0));
+  pair = PairAggJKR::instance(lmp, "Compute agg/coordination");
   if (!pair)
     error->all(FLERR,
                "Compute agg/coordination counts the contacts of pair_style aggjkr; define it first");

@@ -168,11 +168,14 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
   // room for the springs when the walls will have friction: the keyword
   // says so, or pair aggjkr is defined (as decks do first) with it. The
   // width cannot change later (restart files, atoms in flight)
-  auto *pair_now = dynamic_cast<PairAggJKR *>(force->pair_match("^aggjkr", 0));
+  auto *pair_now = PairAggJKR::instance(lmp, "Fix wall/aggjkr");
   const bool springs = tangential_keyword >= 0
       ? tangential_keyword == PairAggJKR::TANGENTIAL_WADA
       : (pair_now && pair_now->frictional());
   state_width = springs ? 2 + 2 * AggJKR::TANGENTIAL_HISTORY : 2;
+  // a migrating grain carries its state: comm's exchange buffers must
+  // hold it (LAMMPS sizes them from maxexchange)
+  maxexchange = state_width;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
@@ -209,7 +212,7 @@ void FixWallAggJKR::init()
                "changed. Give a restart file written with this fix, or drop 'resume yes' to "
                "start the squeeze anew",
                id, id);
-  pair = dynamic_cast<PairAggJKR *>(force->pair_match("^aggjkr", 0));
+  pair = PairAggJKR::instance(lmp, "Fix wall/aggjkr");
   // the walls' tangential model: the keyword's, else the pair's
   frictional = tangential_keyword >= 0 ? tangential_keyword == PairAggJKR::TANGENTIAL_WADA
                                        : (pair && pair->frictional());
@@ -360,7 +363,17 @@ Contact FixWallAggJKR::wall_contact(int itype, double radius) const
   if (own_material)
     return AggJKR::make_contact(radius, AggJKR::reduced_modulus(mat_E, mat_nu, mat_E, mat_nu),
                                 mat_gamma, mat_damping);
-  const PairAggJKR::Material &m = *pair->type_material(itype);
+  const PairAggJKR::Material *mp = pair->type_material(itype);
+  // init() checks the types the group had then; a grain added later (fix
+  // deposit, create_atoms) may be of a type that pair aggjkr leaves alone
+  if (!mp)
+    error->one(FLERR,
+               "Fix wall/aggjkr: a grain of atom type {} reached a wall, and pair aggjkr has no "
+               "material for that type (pair_coeff {} {}, or NULL under pair_style hybrid): "
+               "give the fix 'material E nu gamma C_D', set the type's material, or keep such "
+               "grains out of the fix group",
+               itype, itype, itype);
+  const PairAggJKR::Material &m = *mp;
   return AggJKR::make_contact(radius, AggJKR::reduced_modulus(m.E, m.nu, m.E, m.nu), m.gamma,
                               m.damping);
 }
@@ -407,6 +420,7 @@ AggJKR::Tangential FixWallAggJKR::wall_tangential(int itype, double radius,
 {
   double E = mat_E, nu = mat_nu, roll_crit = mat_roll_crit;
   if (!own_material) {
+    // wall_contact() has stopped the run already if the type has none
     const PairAggJKR::Material &m = *pair->type_material(itype);
     E = m.E;
     nu = m.nu;
@@ -604,15 +618,16 @@ double FixWallAggJKR::compute_vector(int n)
 
 // first value of the global restart data: a negative format tag, since the
 // files of the first version began with the elapsed time (>= 0); format 3
-// adds the friction totals (slip energy, stiffening)
+// adds the friction totals (slip energy, stiffening), format 4 zlo
 static constexpr double RESTART_FORMAT_2 = -2.0;
 static constexpr double RESTART_FORMAT_3 = -3.0;
+static constexpr double RESTART_FORMAT_4 = -4.0;
 
 void FixWallAggJKR::write_restart(FILE *fp)
 {
   // the squeeze settings go along so that a resumed run can check them
-  const double head[6] = {RESTART_FORMAT_3, elapsed(), (double) squeeze, tau, speed, zhi0};
-  AggJKR::write_summed(fp, world, comm->me, head, 6, totals, 6);
+  const double head[7] = {RESTART_FORMAT_4, elapsed(), (double) squeeze, tau, speed, zhi0, zlo};
+  AggJKR::write_summed(fp, world, comm->me, head, 7, totals, 6);
 }
 
 void FixWallAggJKR::restart(char *buf)
@@ -620,30 +635,36 @@ void FixWallAggJKR::restart(char *buf)
   double first;
   memcpy(&first, buf, sizeof(double));
   for (double &t : totals) t = 0.0;
-  if (first == RESTART_FORMAT_2 || first == RESTART_FORMAT_3) {
-    double head[6];
-    AggJKR::read_summed(buf, comm->me, head, 6, totals, first == RESTART_FORMAT_3 ? 6 : 4);
+  if (first == RESTART_FORMAT_2 || first == RESTART_FORMAT_3 || first == RESTART_FORMAT_4) {
+    const int nhead = first == RESTART_FORMAT_4 ? 7 : 6;
+    double head[7];
+    AggJKR::read_summed(buf, comm->me, head, nhead, totals, first == RESTART_FORMAT_2 ? 4 : 6);
     elapsed_time = head[1];
     // the wall's position is zlo + (zhi0 - zlo) f(t): other settings than
-    // those the file was written with would move it at once
+    // those the file was written with would move it at once (files before
+    // format 4 do not say zlo)
+    const bool same_zlo = nhead < 7 || head[6] == zlo;
     const bool same = (int) head[2] == (int) squeeze && head[3] == tau && head[4] == speed &&
-        head[5] == zhi0;
+        head[5] == zhi0 && same_zlo;
     if (!same) {
       const char *mode[3] = {"none", "exp", "velocity"};
       const int m = (int) head[2];
       error->all(FLERR,
                  "Fix wall/aggjkr {}: the restart file was written with squeeze {} (tau {}, "
-                 "speed {}) and zhi {}; this fix has squeeze {} (tau {}, speed {}) and zhi {}: "
-                 "the top wall would jump. Give the same settings (e.g. the same -var tau), or "
-                 "give the fix another ID to start a new squeeze from the wall's position",
-                 id, (m >= 0 && m <= 2) ? mode[m] : "?", head[3], head[4], head[5],
-                 mode[squeeze], tau, speed, zhi0);
+                 "speed {}), zlo {} and zhi {}; this fix has squeeze {} (tau {}, speed {}), "
+                 "zlo {} and zhi {}: the walls would jump. Give the same settings (e.g. the "
+                 "same -var tau). A fix with another ID starts a new squeeze at t = 0 from "
+                 "the zlo and zhi of its command, with no wall contacts: to go on from the "
+                 "walls' present positions give it zlo and zhi where they are now",
+                 id, (m >= 0 && m <= 2) ? mode[m] : "?", head[3], head[4],
+                 nhead == 7 ? fmt::format("{}", head[6]) : std::string("(not in the file)"),
+                 head[5], mode[squeeze], tau, speed, zlo, zhi0);
     }
   } else {
     // first format: elapsed time, totals
     AggJKR::read_summed(buf, comm->me, &elapsed_time, 1, totals, 4);
   }
-  checked_start = true;    // a continued run, not a start
+  // the grains are checked against the restored walls too (setup)
   restored = true;
 }
 

@@ -504,6 +504,25 @@ void PairAggJKR::coeff(int narg, char **arg)
     return;
   }
 
+  // I J mix: unlike types mix from their own materials (what write_data's
+  // 'pair ij' writes for pairs that were not set explicitly)
+  if (narg == 3 && strcmp(arg[2], "mix") == 0) {
+    int ilo, ihi, jlo, jhi;
+    utils::bounds(FLERR, arg[0], 1, ntypes, ilo, ihi, error);
+    utils::bounds(FLERR, arg[1], 1, ntypes, jlo, jhi, error);
+    int count = 0;
+    for (int i = ilo; i <= ihi; i++)
+      for (int j = MAX(jlo, i + 1); j <= jhi; j++) {
+        explicit_coeff[i][j] = explicit_coeff[j][i] = 0;
+        setflag[i][j] = 1;
+        count++;
+      }
+    if (count == 0)
+      error->all(FLERR, "pair_coeff {} {} mix: no pair of unlike types matched (a type mixes "
+                 "only with another type)", arg[0], arg[1]);
+    return;
+  }
+
   if (narg >= 3 && !utils::is_double(arg[2])) {
     if (narg != 3 + ntypes)
       error->all(FLERR,
@@ -1267,7 +1286,7 @@ int PairAggJKR::find_touch(int i, int j) const
 ------------------------------------------------------------------------- */
 
 double PairAggJKR::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
-                          double /*factor_lj*/, double &fforce)
+                          double factor_lj, double &fforce)
 {
   const double radi = atom->radius[i], radj = atom->radius[j];
   const double radsum = radi + radj;
@@ -1276,6 +1295,9 @@ double PairAggJKR::single(int i, int j, int itype, int jtype, double rsq, double
   for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
   svector[0] = delta;
   fforce = 0.0;
+  // as in compute(): a bonded pair whose special_bonds factor is 0 does not
+  // interact (other factors do not scale a contact)
+  if (factor_lj == 0.0) return 0.0;
 
   // the pair may sit in either atom's list
   int state = find_touch(i, j);
@@ -1301,6 +1323,22 @@ double PairAggJKR::single(int i, int j, int itype, int jtype, double rsq, double
 }
 
 /* ---------------------------------------------------------------------- */
+
+PairAggJKR *PairAggJKR::instance(LAMMPS *lmp, const std::string &who)
+{
+  auto *pair = dynamic_cast<PairAggJKR *>(lmp->force->pair_match("^aggjkr", 0));
+  if (pair) return pair;
+  // pair_match finds none when several hybrid sub-styles match
+  Pair *first = lmp->force->pair_match("^aggjkr", 0, 1);
+  Pair *second = lmp->force->pair_match("^aggjkr", 0, 2);
+  if (first && second && first != second)
+    lmp->error->all(FLERR,
+                    "{} works with one pair_style aggjkr, and pair_style hybrid has several: "
+                    "give all grains one aggjkr sub-style (materials per type with pair_coeff "
+                    "I J, or one material file with a name per type)",
+                    who);
+  return nullptr;
+}
 
 double PairAggJKR::contact_fpair(int i, int j, double dx, double dy, double dz) const
 {
@@ -1419,9 +1457,13 @@ void PairAggJKR::write_data(FILE *fp)
 
 void PairAggJKR::write_data_all(FILE *fp)
 {
+  // read_data wants every pair: one that mixes says so (pair_coeff I J mix)
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
-      if (!explicit_coeff[i][j]) continue;
+      if (!explicit_coeff[i][j]) {
+        fprintf(fp, "%d %d mix\n", i, j);
+        continue;
+      }
       const Material &m = pairmat[i][j];
       fprintf(fp, "%d %d %.15g %.15g %.15g %.15g", i, j, m.E, m.nu, m.gamma, m.damping);
       if (m.roll_crit > 0.0) fprintf(fp, " %.15g", m.roll_crit);

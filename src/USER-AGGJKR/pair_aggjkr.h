@@ -70,6 +70,9 @@ class PairAggJKR : public Pair {
   bool frictional() const { return tangential == TANGENTIAL_WADA; }
   // the contact flags per neighbor pair (firstflag), for agg/coordination
   class FixNeighHistory *history_fix() const { return fix_history; }
+  // the run's one pair aggjkr (or aggjkr/omp), nullptr if there is none;
+  // several instances under pair_style hybrid stop the run, naming 'who'
+  static PairAggJKR *instance(class LAMMPS *, const std::string &who);
   // normal force (JKR elastic + damping) of grains i and j in contact, at
   // d = x_i - x_j, over the distance: the force on i is fpair d
   double contact_fpair(int i, int j, double dx, double dy, double dz) const;

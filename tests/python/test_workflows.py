@@ -1,0 +1,164 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
+"""Workflows that used to crash, stop at start or give silently wrong
+numbers (the second robustness review): each now works, or stops with an
+error that names the cause and the remedy."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+from conftest import (BIN, ICE_FILE, ICE_WALL, R_GRAIN, TWO_GRAINS, force_on, grain_box,
+                      new_lammps, run_lmp)
+from test_robustness import raises
+
+ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
+PILE_DECK = os.path.join(ROOT, "examples", "pile-compression", "in.pile-compression")
+POTENTIALS = os.path.join(ROOT, "potentials")
+
+ONE_GRAIN_ON_WALL = grain_box("p p f", (0, 1e-6), ((0, 0, R_GRAIN - ICE_WALL.delta0),)) + f"""
+pair_style aggjkr
+pair_coeff * * {ICE_FILE} ice
+fix nve all nve
+"""
+
+
+def test_resume_with_another_zlo_is_refused(tmp_path):
+    """The walls' restart state holds zlo too: resuming the squeeze with
+    another zlo would move the top wall by dzlo (1 - exp(-t/tau))."""
+    restart = str(tmp_path / "w.restart")
+    lmp = new_lammps()
+    lmp.commands_string(ONE_GRAIN_ON_WALL + "fix w all wall/aggjkr zlo 0 zhi 9e-7 squeeze exp 1e-6\n"
+                        f"run 100\nwrite_restart {restart}\n")
+    lmp.close()
+    resumed = (f"units si\nread_restart {restart}\nneighbor 2e-8 bin\ncomm_modify vel yes\n"
+               f"pair_style aggjkr\npair_coeff * * {ICE_FILE} ice\n")
+    msg = raises(resumed + "fix w all wall/aggjkr zlo 1e-8 zhi 9e-7 squeeze exp 1e-6 resume yes\n",
+                 "zlo 0 and zhi")
+    assert "zlo 1e-08" in msg and "another ID starts a new squeeze at t = 0" in msg
+    # the same settings resume
+    lmp = new_lammps()
+    lmp.commands_string(resumed + "fix w all wall/aggjkr zlo 0 zhi 9e-7 squeeze exp 1e-6 resume yes\n"
+                        "run 10\n")
+    lmp.close()
+
+
+def test_grains_behind_a_wall_are_found_after_a_restart_too(tmp_path):
+    restart = str(tmp_path / "w.restart")
+    lmp = new_lammps()
+    lmp.commands_string(grain_box("p p f", (-5e-7, 1e-6), ((0, 0, R_GRAIN - ICE_WALL.delta0),))
+                        + f"pair_style aggjkr\npair_coeff * * {ICE_FILE} ice\nfix nve all nve\n"
+                        "fix w all wall/aggjkr zlo 0 zhi 9e-7 squeeze none\n"
+                        f"run 10\nwrite_restart {restart}\n")
+    lmp.close()
+    raises(f"units si\nread_restart {restart}\nneighbor 2e-8 bin\ncomm_modify vel yes\n"
+           f"pair_style aggjkr\npair_coeff * * {ICE_FILE} ice\nset atom 1 z -1e-8\n"
+           "fix w all wall/aggjkr zlo 0 zhi 9e-7 squeeze none resume yes\nrun 0\n",
+           "start behind a wall")
+
+
+def small_pile(tmp_path):
+    out = str(tmp_path / "p.data")
+    subprocess.run([os.path.join(BIN, "aggjkr-build"), "pile", "--n-agg", "8", "--r-agg", "10",
+                    "--box", "5", "--seed", "2", "--out", out], check=True, capture_output=True)
+    return out
+
+
+def test_pile_deck_squeezes_at_constant_speed_to_phi_end(tmp_path):
+    data = small_pile(tmp_path)
+    vars_ = f"-var data {data} -var ragg 10 -var potentials {POTENTIALS} -var every 500"
+    deck = f"include {PILE_DECK}\n"
+    # the documented command: -var squeeze velocity -var squeeze_arg V
+    rc, out = run_lmp(deck, str(tmp_path), 1,
+                      (vars_ + " -var squeeze velocity -var squeeze_arg 10 -var phi_end 0.095")
+                      .split())
+    assert rc == 0, out
+    assert "Fix halt condition for fix-id stop met" in out
+    rows = np.loadtxt(tmp_path / "compression.txt", comments="#", ndmin=2)
+    assert rows[-1, 3] > 0.095 and rows[-2, 3] <= 0.095
+    # the wall moved at the speed given: L_z falls by 10 m/s x time
+    np.testing.assert_allclose(np.diff(rows[:, 2]) / np.diff(rows[:, 1]), -10.0, rtol=1e-9)
+    # without the speed the deck says what is missing
+    rc, out = run_lmp(deck, str(tmp_path), 1, (vars_ + " -var squeeze velocity").split())
+    assert rc != 0 and "needs the wall speed: -var squeeze_arg V" in out
+
+
+def test_write_data_pair_ij_reads_back_with_mixed_types(tmp_path):
+    """write_data ... pair ij with two types, one pair mixed: read_data
+    takes the file back and the forces are the same."""
+    data = str(tmp_path / "two.data")
+    two_types = grain_box(grains=((1, 0, 0, 0), (2, 1.98e-7, 0, 0)), types=2)
+    lmp = new_lammps()
+    lmp.commands_string(two_types + f"pair_style aggjkr\npair_coeff * * {ICE_FILE} ice ice\n"
+                        "pair_coeff 2 2 9e9 0.3 0.1 0.7168\n"
+                        f"run 0\nwrite_data {data} pair ij\n")
+    f_before = force_on(lmp, 2)
+    lmp.close()
+    text = open(data).read()
+    assert "1 2 mix" in text
+    lmp = new_lammps()
+    lmp.commands_string(f"units si\natom_style sphere\npair_style aggjkr\nread_data {data}\n"
+                        "neighbor 2e-8 bin\ncomm_modify vel yes\nrun 0\n")
+    np.testing.assert_allclose(force_on(lmp, 2), f_before, rtol=1e-12)
+    lmp.close()
+
+
+def test_wall_stops_a_grain_without_material(tmp_path):
+    """pair_style hybrid gives type 2 to another style; fix deposit drops a
+    type-2 grain against the bottom wall during the run, after the check
+    at init: an error that says so, not a null-pointer crash."""
+    mol = tmp_path / "grain.mol"
+    mol.write_text("# one grain of type 2\n\n1 atoms\n\nCoords\n\n1 0 0 0\n\nTypes\n\n1 2\n\n"
+                   f"Diameters\n\n1 2e-7\n\nMasses\n\n1 {1000 * 4 / 3 * np.pi * R_GRAIN ** 3}\n")
+    box = grain_box("p p f", (0, 1e-6), ((1, 0, 0, 5e-7),), types=2)
+    raises(box + f"pair_style hybrid aggjkr granular\npair_coeff * * aggjkr {ICE_FILE} ice NULL\n"
+           "pair_coeff * 2 granular hertz/material 1e9 0.3 0.3 tangential linear_nohistory 0 0\n"
+           f"molecule grain {mol}\nregion low block -2e-7 2e-7 -2e-7 2e-7 9e-8 9.5e-8\n"
+           "fix w all wall/aggjkr zlo 0 zhi 9e-7 squeeze none\nfix nve all nve\n"
+           "fix dep all deposit 1 0 1 4711 region low mol grain\nrun 10\n",
+           "a grain of atom type 2 reached a wall")
+
+
+def test_two_aggjkr_instances_under_hybrid_name_the_cause():
+    box = grain_box("p p f", (0, 1e-6), ((1, 0, 0, 5e-7), (2, 3e-7, 0, 5e-7)), types=2)
+    hybrid = (box + f"pair_style hybrid aggjkr aggjkr\npair_coeff * * aggjkr 1 {ICE_FILE} ice NULL\n"
+              f"pair_coeff * * aggjkr 2 {ICE_FILE} NULL ice\npair_coeff 1 2 none\n")
+    raises(hybrid + "fix w all wall/aggjkr zlo 0 zhi 9e-7\nrun 0\n",
+           "pair_style hybrid has several")
+    raises(hybrid + "fix m all property/atom mol ghost yes\ncompute z all agg/coordination\n"
+           "run 0\n", "pair_style hybrid has several")
+
+
+def test_single_follows_special_bonds():
+    """compute pair/local reports what the pair applies: nothing for a
+    bonded pair whose special_bonds lj factor is 0."""
+    lmp = new_lammps()
+    lmp.commands_string(f"""
+units si
+atom_style hybrid sphere bond
+atom_modify map array
+boundary p p p
+region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
+create_box 1 box bond/types 1 extra/bond/per/atom 1 extra/special/per/atom 1
+create_atoms 1 single 0 0 0
+create_atoms 1 single 1.98e-7 0 0
+set group all diameter 2e-7
+set group all density 1000
+comm_modify vel yes
+neighbor 2e-8 bin
+bond_style zero
+bond_coeff 1
+pair_style aggjkr
+pair_coeff * * {ICE_FILE} ice
+compute pl all pair/local force
+thermo_style custom step
+run 0
+""")
+    from lammps import LMP_STYLE_LOCAL, LMP_TYPE_VECTOR
+    f_free = float(lmp.numpy.extract_compute("pl", LMP_STYLE_LOCAL, LMP_TYPE_VECTOR)[0])
+    assert abs(f_free) > 1e-9
+    lmp.commands_string("special_bonds lj 0 1 1\ncreate_bonds single/bond 1 1 2\nrun 0\n")
+    assert np.allclose(force_on(lmp, 2), 0.0)
+    pl = lmp.numpy.extract_compute("pl", LMP_STYLE_LOCAL, LMP_TYPE_VECTOR)
+    assert pl is None or np.allclose(pl, 0.0)
+    lmp.close()
