@@ -141,4 +141,4 @@ def test_resume_with_another_squeeze_is_refused(pile10, tmp_path):
     assert rc == 0, out
     rc, out = run_deck(tmp_path, np_ranks=1, restart="pile.restart.100", tau=2e-6, steps=10)
     assert rc != 0
-    assert "the top wall would jump" in out and "tau 1e-06" in out
+    assert "the walls would jump" in out and "tau 1e-06" in out
