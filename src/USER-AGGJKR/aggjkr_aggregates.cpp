@@ -10,8 +10,10 @@
 #include "compute_chunk_atom.h"
 #include "domain.h"
 #include "error.h"
+#include "fix.h"
 #include "memory.h"
 #include "modify.h"
+#include "utils.h"
 
 using namespace LAMMPS_NS;
 
@@ -107,6 +109,18 @@ void LAMMPS_NS::check_ghost_molecules(LAMMPS *lmp, const std::string &who)
                     "{} needs molecule IDs (aggregate membership): read the data file with 'fix "
                     "ID all property/atom mol ghost yes' and 'read_data ... fix ID NULL "
                     "Molecules', or use a molecular atom style",
+                    who);
+  // without any fix property/atom that communicates ghosts, the IDs cannot
+  // be right once ghosts exist, even where this step has none
+  bool bordered = atom->molecular != 0;
+  for (int k = 0; k < atom->nextra_border; k++)
+    if (utils::strmatch(lmp->modify->fix[atom->extra_border[k]]->style, "^property/atom"))
+      bordered = true;
+  if (!bordered)
+    lmp->error->all(FLERR,
+                    "{} needs the molecule IDs of ghost atoms: define the fix property/atom "
+                    "that holds 'mol' with 'ghost yes', e.g. 'fix mol all property/atom mol "
+                    "ghost yes'",
                     who);
   const int nall = atom->nlocal + atom->nghost;
   double **ids = nullptr;

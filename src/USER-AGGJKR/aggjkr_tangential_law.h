@@ -157,6 +157,27 @@ namespace detail {
     y *= scale;
     z *= scale;
   }
+  // (x, y, z), in the plane normal to n, turned about n by the pair's mean
+  // spin (omega_i + omega_j).n / 2 over the step, its length kept: the
+  // contact points turn with their grains, so a pair that spins as one
+  // body about its normal carries its springs round (turn_into_plane
+  // follows only a turn of n itself)
+  AGGJKR_TANGENTIAL_INLINE void spin_with_pair(double &x, double &y, double &z,
+                                               const TangentialMotion &m, double step)
+  {
+    const double angle = 0.5 *
+        ((m.wix + m.wjx) * m.nx + (m.wiy + m.wjy) * m.ny + (m.wiz + m.wjz) * m.nz) * step;
+    const double old_sq = x * x + y * y + z * z;
+    const double cx = m.ny * z - m.nz * y, cy = m.nz * x - m.nx * z, cz = m.nx * y - m.ny * x;
+    x += angle * cx;
+    y += angle * cy;
+    z += angle * cz;
+    const double new_sq = x * x + y * y + z * z;
+    const double scale = std::sqrt(old_sq / (new_sq > 0.0 ? new_sq : 1.0));
+    x *= scale;
+    y *= scale;
+    z *= scale;
+  }
   // (x, y, z) cut back to length crit; returns by how much it was longer
   AGGJKR_TANGENTIAL_INLINE double limit_length(double &x, double &y, double &z, double crit)
   {
@@ -222,6 +243,7 @@ AGGJKR_TANGENTIAL_INLINE void tangential_step(const Tangential &t, const Tangent
   double zx = h.zeta_x, zy = h.zeta_y, zz = h.zeta_z;
   double xx = h.xi_x, xy = h.xi_y, xz = h.xi_z;
   detail::turn_into_plane(zx, zy, zz, m);
+  detail::spin_with_pair(zx, zy, zz, m, step);
   zx += vtx * step;
   zy += vty * step;
   zz += vtz * step;
@@ -229,6 +251,7 @@ AGGJKR_TANGENTIAL_INLINE void tangential_step(const Tangential &t, const Tangent
   const double dwx = m.wix - m.wjx, dwy = m.wiy - m.wjy, dwz = m.wiz - m.wjz;
   const double roll = s * t.rstar * step;
   detail::turn_into_plane(xx, xy, xz, m);
+  detail::spin_with_pair(xx, xy, xz, m, step);
   // the springs as they stand, at this step's contact radius and the last
   const double xi_sq = xx * xx + xy * xy + xz * xz;
   out.stiffening = spring_energy(t, x, 0.0, xi_sq, h.phi) -

@@ -282,8 +282,6 @@ PairAggJKR::PairAggJKR(LAMMPS *lmp) : Pair(lmp)
   history_values = 0;
   type_rmin = type_rmax = type_mmin = nullptr;
   adapting = false;
-  known_natoms = 0;
-  known_tag_max = 0;
   batch = new ContactBatch;
 
   // the IDs of the internal fixes: a second aggjkr sub-style of pair_style
@@ -812,16 +810,10 @@ void PairAggJKR::init_style()
   }
   if (adapting) radius_varies.assign(ntypes + 1, 1);
 
-  // fix NEIGH_HISTORY keys a contact by its partner's atom ID: atoms deleted
-  // with IDs compressed (delete_atoms' default) hand contacts to other atoms
-  if (known_natoms > atom->natoms && known_tag_max > atom->natoms &&
-      atom->map_tag_max == atom->natoms && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair aggjkr: atoms were deleted and the atom IDs look renumbered "
-                   "(delete_atoms compress yes?); contact states are kept by partner ID and may "
-                   "now belong to other pairs: use 'delete_atoms ... compress no'");
-  known_natoms = atom->natoms;
-  known_tag_max = atom->map_tag_max;
+  // fix NEIGH_HISTORY keys a contact by its partner's atom ID: IDs
+  // renumbered since the last run (delete_atoms compress yes, reset_atoms
+  // id) would hand contact states to other pairs
+  fix_stats->check_ids_unchanged();
 }
 
 /* ---------------------------------------------------------------------- */

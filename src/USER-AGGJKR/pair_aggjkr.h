@@ -168,8 +168,6 @@ class PairAggJKR : public Pair {
   class FixAggJKRStats *fix_stats;
   std::vector<int> radius_varies;    // per type: fix pour/deposit/adapt change radii
   bool adapting;                     // a fix adapt exists
-  bigint known_natoms;               // atoms and largest ID at the last init:
-  tagint known_tag_max;              //   to notice IDs renumbered by delete_atoms
   std::string id_history, id_stats;  // IDs of the internal fixes
 
   void allocate();

@@ -427,7 +427,9 @@ def test_friction_pairs_runs_by_seed_and_reports_the_change(tmp_path):
         assert b.k / a.k == pytest.approx(3.0, rel=0.04)
         assert b.F_max / a.F_max == pytest.approx(2.0, rel=0.04)
     text = friction.table(matched)
-    assert "(+200%)" in text or "(+199%)" in text or "(+201%)" in text
+    # k 3x: the table's change of k_agg for seed 1, as it prints it
+    ka1, kb1 = matched[0][2].k, matched[0][3].k
+    assert f"(+{100 * (kb1 / ka1 - 1):.0f}%)" in text
     ka = [a.k for _, _, a, _ in matched]
     kb = [b.k for _, _, _, b in matched]
     assert (f"| 16 r | mean ± sd of 2 | {np.mean(ka):.3g} ± {np.std(ka, ddof=1):.2g} -> "

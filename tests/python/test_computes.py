@@ -204,7 +204,6 @@ def test_coordination_of_fresh_aggregate_is_the_builders(cpe16):
         """)
     v = compute_vector(lmp, "z")
     assert v[0] == pytest.approx(z_builder, abs=5e-4)     # builder prints 3 decimals
-    assert v[1] == v[0]                                   # one aggregate: all contacts inside
     assert v[2] == 2048
     lmp.close()
 

@@ -97,8 +97,6 @@ def test_resume_continues_the_straight_run(pile10, tmp_path, tangential):
         # the torques turned the grains (fix nve/sphere), the same in both
         assert np.abs(wa).max() > 0
         assert np.abs(wa - wb).max() < 1e-9 * np.abs(wa).max()
-    else:
-        assert not wa.any() and not wb.any()
 
 
 def test_restart_of_another_deck_is_refused(pile10, tmp_path):

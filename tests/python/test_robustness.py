@@ -182,9 +182,15 @@ fix walls grains wall/aggjkr zlo -5e-7 zhi 5e-7
 run 0
 """)
     f = force_on(lmp, 2)[0]
-    lmp.close()
     s = (2e-7 - 1.99e-7) / D0
     assert f == pytest.approx(roots_force(ICE_PAIR, s), rel=1e-9)
+    # pulled into the attractive band: the contact holds (its state lives in
+    # the aggjkr sub-style's history), at the JKR force there
+    lmp.command(f"set atom 2 x {2 * R_GRAIN + 0.6 * D0:.17g}")
+    lmp.command("run 0")
+    f = force_on(lmp, 2)[0]
+    lmp.close()
+    assert f == pytest.approx(roots_force(ICE_PAIR, -0.6), rel=1e-9) and f < 0
 
 
 def test_two_aggjkr_instances_in_hybrid_keep_their_own_contacts():
@@ -198,9 +204,17 @@ pair_coeff 1 2 none
 run 0
 """)
     f2, f4 = force_on(lmp, 2)[0], force_on(lmp, 4)[0]
-    lmp.close()
     assert f2 == pytest.approx(roots_force(ICE_PAIR, 1e-9 / D0), rel=1e-9)
     assert f4 == pytest.approx(roots_force(ICE_PAIR, 0.5e-9 / D0), rel=1e-9)
+    # both pairs pulled into the attractive band: each instance kept its own
+    # pair's contact, so both pull at the JKR force of the band
+    lmp.command(f"set atom 2 x {2 * R_GRAIN + 0.3 * D0:.17g}")
+    lmp.command(f"set atom 4 x {2 * R_GRAIN + 0.7 * D0:.17g}")
+    lmp.command("run 0")
+    f2, f4 = force_on(lmp, 2)[0], force_on(lmp, 4)[0]
+    lmp.close()
+    assert f2 == pytest.approx(roots_force(ICE_PAIR, -0.3), rel=1e-9)
+    assert f4 == pytest.approx(roots_force(ICE_PAIR, -0.7), rel=1e-9)
 
 
 @needs_lammps(20230802, "special bits kept by fix NEIGH_HISTORY (29Sep2021 clears them)")
@@ -304,32 +318,46 @@ run 0
 """, "ghost yes")
 
 
-def test_delete_atoms_with_compressed_ids_warns(tmp_path):
-    """Contact states are kept by partner ID: delete_atoms with its default
-    'compress yes' renumbers IDs, and the pair says so."""
-    log = str(tmp_path / "log.lammps")
-    lmp = new_lammps(log)
-    lmp.commands_string(grain_box(grains=((0, 0, 0), (1.99e-7, 0, 0), (0, 3e-7, 0))) + f"""
+THREE_IN_CONTACT = grain_box(grains=((0, 0, 0), (1.99e-7, 0, 0), (0, 1.99e-7, 0))) + f"""
 pair_style aggjkr
 pair_coeff * * {ICE_FILE} ice
+compute jkr all pair aggjkr
+thermo_style custom step c_jkr[1]
 run 0
-group first id 1
-delete_atoms group first compress yes
-run 0
-""")
-    lmp.close()
-    assert "atom IDs look renumbered" in open(log).read()
-    lmp = new_lammps(log)
-    lmp.commands_string(grain_box(grains=((0, 0, 0), (1.99e-7, 0, 0), (0, 3e-7, 0))) + f"""
+"""
+
+
+def test_delete_atoms_with_compressed_ids_is_refused():
+    """Contact states are kept by partner ID: delete_atoms with its default
+    'compress yes' renumbers IDs (grains 2 and 3 become 1 and 2) and would
+    hand grain 3's contact to another pair; the next run stops. Without
+    the map array too (the old warning needed one)."""
+    for preamble in (THREE_IN_CONTACT,
+                     THREE_IN_CONTACT.replace("atom_modify map array\n", "")):
+        raises(preamble + "group first id 1\ndelete_atoms group first compress yes\nrun 0\n",
+               "have other IDs than at the last run")
+
+
+def test_delete_atoms_without_compressing_keeps_every_contact_state():
+    """compress no: two pairs in contact (1-2, 3-4); grain 1 deleted, then
+    3-4 pulled apart into the attractive band, where only a pair that was
+    in contact pulls: it still pulls with the JKR force there, its state
+    neither lost nor handed to another pair."""
+    lmp = new_lammps()
+    lmp.commands_string(grain_box(grains=((0, 0, 0), (1.99e-7, 0, 0), (0, 4e-7, 0),
+                                          (1.99e-7, 4e-7, 0))) + f"""
 pair_style aggjkr
 pair_coeff * * {ICE_FILE} ice
 run 0
 group first id 1
 delete_atoms group first compress no
+set atom 4 x {2 * R_GRAIN + 0.5 * D0:.17g}
 run 0
 """)
+    f4 = force_on(lmp, 4)[0]
     lmp.close()
-    assert "atom IDs look renumbered" not in open(log).read()
+    assert f4 == pytest.approx(roots_force(ICE_PAIR, -0.5), rel=1e-9)
+    assert f4 < 0
 
 
 def test_fix_adapt_of_pair_parameters_is_refused():

@@ -85,7 +85,10 @@ def test_restart_of_another_squeeze_is_refused(tmp_path):
     assert rc == 0, out
     rc, out = run_deck(tmp_path, restart="aggregate.restart.4000", tau=2e-6)
     assert rc != 0
-    assert "tau" in out and "restart" in out, out[-2000:]
+    # the wall's own error, naming both settings (not LAMMPS's "Reading
+    # restart file" line, which every resumed run prints)
+    assert "the restart file was written with squeeze exp (tau 1e-06" in out, out[-2000:]
+    assert "this fix has squeeze exp (tau 2e-06" in out, out[-2000:]
 
 
 def test_run_sh_carries_on_after_a_killed_job(tmp_path):

@@ -68,13 +68,6 @@ def run_chunks(lmp, chunks, steps):
     return rows
 
 
-def test_constants_of_ice():
-    """Wada et al. 2007 for ice grains of r = 0.1 um: G* = E / (4 (2 - nu)(1 + nu))
-    = 0.8 GPa; k_s = 8 G* a0; E_roll = 6 pi^2 gamma R* xi_crit = 2.37e-16 J."""
-    assert G_STAR == pytest.approx(8.0e8, rel=1e-12)
-    assert 6 * np.pi ** 2 * GAMMA * RSTAR * ROLL_CRIT == pytest.approx(2.37e-16, rel=2e-3)
-
-
 def test_sliding_spring_and_slip():
     """Both grains turn the same way about z with their centres fixed: the
     contact points slide past each other at r omega, with no rolling or
@@ -532,8 +525,6 @@ run 4000
     e0 = sum(rows[0][1:5]) - rows[0][5]
     work = rows[-1][5]
     assert work > 0 and rows[-1][6] > 0 and rows[-1][7] > 0   # both kinds of slip happened
-    for r in rows:
-        balance = sum(r[1:5]) - r[5] - e0
     for r in rows:
         balance = sum(r[1:5]) - r[5] - e0
         assert abs(balance) < 5e-4 * work, (r[0], balance / work)

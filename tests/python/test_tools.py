@@ -63,7 +63,10 @@ def test_cpe_coordination(cpe32):
     interior = np.linalg.norm(d.x, axis=1) < 32 * r - 3 * r
     assert abs(z[interior].mean() - expected) < 0.3
     assert z.mean() < z[interior].mean()       # surface grains have fewer
-    assert abs(z.mean() - 8.4) < 0.2           # fcc at r_agg = 32: about 8.4
+    # a change detector, not a physical value: the all-grain mean this
+    # builder gives at 32 r (8.42, results/tau1e-4/r32-s*.csv start there);
+    # the paper quotes only "about 8" at 64 r
+    assert abs(z.mean() - 8.4) < 0.2
     # the tool's own summary agrees with this independent count
     assert f"mean coordination {z.mean():.3f}" in txt
 
@@ -113,7 +116,10 @@ def test_rbd_no_overlap_and_supported(rbd2000):
             for j in np.nonzero(touching)[0]:
                 dirs.append(abs(dx[j, 2]) / dist[j])
     assert supported.all(), "a sphere hangs in the air"
-    # contact directions: angle to z; isotropic would give half below 60 deg
+    # contact directions: angle to z. Isotropic would give half within 60
+    # deg of z; the paper finds RBD contacts biased towards the vertical
+    # but gives no number. 0.6 is a margin above isotropy, not a value of
+    # the paper: it fails if the builder's contacts lose that bias
     cos_t = np.array(dirs)
     frac_below_60 = np.mean(cos_t > 0.5)
     assert frac_below_60 > 0.6, frac_below_60

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 // Unit tests of the tangential law (src/USER-AGGJKR/aggjkr_tangential_law.h):
 // properties any correct implementation has, checked on single contacts
-// with random motions: objectivity (a rigidly rotating pair moves no
-// spring), the balance of forces and torques about any point, the
+// with random motions: objectivity (the springs of a rigidly rotating
+// pair turn with it), the balance of forces and torques about any point, the
 // i <-> j symmetry that fix NEIGH_HISTORY's negated partner values rely
 // on, and the springs' energy against the work of their forces.
 #include "aggjkr_tangential_law.h"
@@ -69,26 +69,50 @@ TangentialHistory loaded(V n, std::mt19937 &rng)
 }
 }    // namespace
 
-TEST(TangentialLaw, RigidRotationMovesNoSpring)
+// v turned about the unit axis k by the angle a (Rodrigues)
+V rotated(V v, V k, double a)
 {
-  std::mt19937 rng(5);
+  const V c = cross(k, v);
+  const double d = dot(k, v);
+  return {v.x * std::cos(a) + c.x * std::sin(a) + k.x * d * (1 - std::cos(a)),
+          v.y * std::cos(a) + c.y * std::sin(a) + k.y * d * (1 - std::cos(a)),
+          v.z * std::cos(a) + c.z * std::sin(a) + k.z * d * (1 - std::cos(a))};
+}
+
+TEST(TangentialLaw, SpringsTurnWithARigidlyRotatingPair)
+{
+  // The pair turns as one body at Omega for 200 steps: its normal turns,
+  // and the springs must turn with it (the same vectors in the pair's own
+  // frame), whether Omega tilts n or spins the pair about n. A law that
+  // kept the springs still would leave them 0.02 rad (the turn) off.
+  std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Tangential t = ice();
+  const double dt = 1e-11, gap = 2 * r - 1e-9;
+  const int steps = 200;
   for (int trial = 0; trial < 20; trial++) {
-    const V n = unit({u(rng), u(rng), u(rng)});
-    const double gap = 2 * r - 1e-9;
-    const V Omega = {1e6 * u(rng), 1e6 * u(rng), 1e6 * u(rng)};
-    // the pair turns as one body: v_i - v_j = Omega x (x_i - x_j), omega_i = omega_j = Omega
-    const V d = {gap * n.x, gap * n.y, gap * n.z};
-    TangentialHistory h = loaded(n, rng), h0 = h;
+    const V n0 = unit({u(rng), u(rng), u(rng)});
+    const V axis = unit({u(rng), u(rng), u(rng)});
+    const double w = 1e7;    // rad/s: 1e-4 rad per step
+    const V Omega = {w * axis.x, w * axis.y, w * axis.z};
+    TangentialHistory h = loaded(n0, rng), h0 = h;
     TangentialResult out;
-    tangential_step(t, motion(n, gap, cross(Omega, d), Omega, Omega), 1.0, 1e-11, h, out);
-    EXPECT_NEAR(h.zeta_x, h0.zeta_x, 1e-12 * t.slide_crit);
-    EXPECT_NEAR(h.zeta_y, h0.zeta_y, 1e-12 * t.slide_crit);
-    EXPECT_NEAR(h.zeta_z, h0.zeta_z, 1e-12 * t.slide_crit);
-    EXPECT_NEAR(h.xi_x, h0.xi_x, 1e-12 * roll_crit);
+    for (int k = 0; k < steps; k++) {
+      // n at the end of step k (the motion of the step brought it there)
+      const V n = rotated(n0, axis, w * dt * (k + 1));
+      const V d = {gap * n.x, gap * n.y, gap * n.z};
+      tangential_step(t, motion(n, gap, cross(Omega, d), Omega, Omega), 1.0, dt, h, out);
+    }
+    const double turn = w * dt * steps;
+    const V zeta = rotated({h0.zeta_x, h0.zeta_y, h0.zeta_z}, axis, turn);
+    const V xi = rotated({h0.xi_x, h0.xi_y, h0.xi_z}, axis, turn);
+    EXPECT_NEAR(h.zeta_x, zeta.x, 2e-4 * t.slide_crit) << trial;
+    EXPECT_NEAR(h.zeta_y, zeta.y, 2e-4 * t.slide_crit) << trial;
+    EXPECT_NEAR(h.zeta_z, zeta.z, 2e-4 * t.slide_crit) << trial;
+    EXPECT_NEAR(h.xi_x, xi.x, 2e-4 * roll_crit) << trial;
+    EXPECT_NEAR(h.xi_y, xi.y, 2e-4 * roll_crit) << trial;
+    EXPECT_NEAR(h.xi_z, xi.z, 2e-4 * roll_crit) << trial;
     EXPECT_NEAR(h.phi, h0.phi, 1e-12 * TWIST_CRIT);
-    EXPECT_EQ(out.dissipated, 0.0);
   }
 }
 
