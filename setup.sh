@@ -3,7 +3,7 @@
 #
 #   ./setup.sh run     install, build, run the main job (small default case)
 #   ./setup.sh test    install, build, run every test (default LAMMPS), then
-#                      build LAMMPS 29Sep2021 and run the regression decks on it
+#                      build LAMMPS 29Sep2021 and run every test on it too
 #   ./setup.sh build [VERSION]   install and build only (VERSION: 4Feb2025 | 29Sep2021)
 #
 # Environment: LAMMPS_SOURCE_DIR=/path/to/lammps uses that tree instead of

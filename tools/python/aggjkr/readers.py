@@ -106,19 +106,6 @@ def read_ave_time_vector(path):
     return out
 
 
-def run_lammps(commands, cmdargs=("-nocite", "-log", "none", "-screen", "none")):
-    """Run LAMMPS commands (a string or a deck file path) through the LAMMPS
-    Python module; returns the open lammps instance for extraction."""
-    import os
-    from lammps import lammps
-    lmp = lammps(cmdargs=list(cmdargs))
-    if os.path.isfile(commands):
-        lmp.file(commands)
-    else:
-        lmp.commands_string(commands)
-    return lmp
-
-
 def fix_vector(lmp, fix_id, n):
     """Global vector of a fix (0-based entries 0..n-1) from a lammps instance."""
     from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
