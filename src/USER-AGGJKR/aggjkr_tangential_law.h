@@ -71,6 +71,14 @@ inline double twisting_shear_modulus(double E1, double nu1, double E2, double nu
   return 1.0 / (2.0 * (1.0 + nu1) / E1 + 2.0 * (1.0 + nu2) / E2);
 }
 
+/* What the vectorised pass of the tangential springs gives per contact,
+   slot by slot: force on i, torques on i and j, energy dissipated by slip
+   and gained by stiffening in this step. */
+enum TangentialOut {
+  OUT_FX, OUT_FY, OUT_FZ, OUT_TIX, OUT_TIY, OUT_TIZ, OUT_TJX, OUT_TJY, OUT_TJZ,
+  OUT_DISSIPATED, OUT_STIFFENING, TANGENTIAL_OUT
+};
+
 /* The constants of one contact type, derived once. */
 struct Tangential {
   double k_slide;       // k_s = 8 G* a0

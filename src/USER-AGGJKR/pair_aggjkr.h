@@ -40,13 +40,6 @@ class PairAggJKR : public Pair {
   static constexpr int MATERIAL_VALUES = 5;
   // contact model in the tangential plane
   enum TangentialModel { TANGENTIAL_NONE = 0, TANGENTIAL_WADA = 1 };
-  // what the vectorised pass of the tangential springs gives per contact:
-  // force on i, torques on i and j, energy dissipated by slip and gained
-  // by stiffening in this step (TANGENTIAL_OUT slots)
-  enum TangentialOut {
-    OUT_FX, OUT_FY, OUT_FZ, OUT_TIX, OUT_TIY, OUT_TIZ, OUT_TJX, OUT_TJY, OUT_TJZ,
-    OUT_DISSIPATED, OUT_STIFFENING, TANGENTIAL_OUT
-  };
 
   PairAggJKR(class LAMMPS *);
   ~PairAggJKR() override;
@@ -119,7 +112,7 @@ class PairAggJKR : public Pair {
     double hist[AggJKR::TANGENTIAL_HISTORY * SIZE];      // value by value
     double lever_share[SIZE];
     AggJKR::Tangential tangential[SIZE];
-    double tangential_out[TANGENTIAL_OUT * SIZE];
+    double tangential_out[AggJKR::TANGENTIAL_OUT * SIZE];
     char pad_back[64];
   };
   struct Tally {
