@@ -24,9 +24,9 @@ from . import model, pile_model, plots  # noqa: E402
 from .pile import (Run, first_crossing, mean_pressure, nearest, pressure_table,  # noqa: E402
                    read_snapshot, rotation_drop, thin_pile_warning)
 
-# phi of the paper's snapshot figures (Figs. 4, 5: initial, 0.160, 0.292,
+# phi of the paper's snapshot figures (Figs. 2, 5: initial, 0.160, 0.292,
 # 0.532) and of its phi_sect(z) figure (Fig. 6); phi_str of its delta_agg
-# CDF (Fig. 10)
+# CDF (Fig. 11)
 SNAPSHOT_PHI = (0.0, 0.160, 0.292, 0.532)
 SECTION_PHI = (0.160, 0.239, 0.357, 0.532)
 CDF_PHI_STR = (0.392, 0.478, 0.584)
@@ -134,12 +134,20 @@ def fig_angles(run, p, path):
 
 
 def fig_velocities(run, p, path):
+    """The paper's Fig. 13 (and, where the run wrote it, the rigid-body part
+    of V_rot). The first row is the pile at rest before the first step: on
+    a log axis its zeros would stretch the axis, so it is left out."""
     c = run.curve
     s = c["phi"] / p.phi_agg
+    moving = c["step"] > c["step"][0]
     fig, ax = plt.subplots(figsize=(5, 3.6))
-    ax.plot(s, c["V_tra"], "C3.", ms=3, label=r"$V_{\rm tra,RMS}$")
-    ax.plot(s, c["V_rot"], "C0.", ms=3, label=r"$V_{\rm rot,RMS}$")
-    ax.plot(s, c["V_ch"], color="0.5", ls=":", label=r"$V_{\rm ch} = 2\pi r_{\rm agg}/\tau$")
+    ax.plot(s[moving], c["V_tra"][moving], "C3.", ms=3, label=r"$V_{\rm tra,RMS}$")
+    ax.plot(s[moving], c["V_rot"][moving], "C0.", ms=3, label=r"$V_{\rm rot,RMS}$")
+    if np.isfinite(c["V_rot_rigid"]).any():
+        ax.plot(s[moving], c["V_rot_rigid"][moving], "C2.", ms=2,
+                label=r"$V_{\rm rot,RMS}$, rigid-body part")
+    ax.plot(s[moving], c["V_ch"][moving], color="0.5", ls=":",
+            label=r"$V_{\rm ch} = 2\pi r_{\rm agg}/\tau$")
     ax.set_yscale("log")
     ax.set_xlabel(r"$\phi_{\rm str}$")
     ax.set_ylabel("velocity (m/s)")
@@ -215,7 +223,7 @@ def fig_cross_sections(run, p, path):
 
 
 def fig_snapshots(run, p, path):
-    """3D views of the pile (the paper's Fig. 4), grains coloured by aggregate."""
+    """3D views of the pile (the paper's Fig. 2), grains coloured by aggregate."""
     chosen = _snapshot_choice(run)
     fig = plt.figure(figsize=(3.4 * len(chosen), 4.2))
     for n, (step, phi) in enumerate(chosen):
@@ -233,8 +241,9 @@ def fig_snapshots(run, p, path):
         ax.set_zlim(0, top)
         ax.set_box_aspect((lx / p.r, ly / p.r, top))
         ax.set_title(rf"$\phi$ = {phi:.3f}, $L_z$ = {top:.0f} r", fontsize=9)
-        ax.set_xticks([])
-        ax.set_yticks([])
+        ax.set_xlabel(r"$x / r_\bullet$", fontsize=7)
+        ax.set_ylabel(r"$y / r_\bullet$", fontsize=7)
+        ax.set_zlabel(r"$z / r_\bullet$", fontsize=7)
         ax.tick_params(labelsize=6)
     return _save(fig, path)
 
