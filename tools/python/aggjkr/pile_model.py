@@ -199,7 +199,83 @@ def summary(runs, law):
     if "c3" in c:
         lines.append(f"c3 implied by phi >= {PHI_STAGE3}: {c['c3'].values['c3']:.3g} ± "
                      f"{c['c3'].errors['c3']:.2g} (paper: 1.1)")
+    lines += force_check(runs, law)
+    for run in runs:
+        lines += breaking_check(run, law)
     return lines
+
+
+def force_check(runs, law):
+    """Markdown lines: the force between aggregates measured in the pile
+    (median F_agg along the centre line in delta_agg bins, over every
+    measured state of every run) against the single-aggregate law; and the
+    contact stress against the walls' pressure at each state."""
+    p = law.params
+    d_all, f_all, rows = [], [], []
+    for run in runs:
+        forces, dumps = read_forces(run.directory)
+        if forces is None:
+            continue
+        for t in dumps.values():
+            d_all.append(t["delta_agg"])
+            f_all.append(t["F_n"])
+        for k in range(len(forces["step"])):
+            rows.append((forces["phi"][k] / p.phi_agg, forces["sigma_zz"][k],
+                         0.5 * (forces["P_top"][k] + forces["P_bottom"][k]),
+                         forces["contacts"][k], forces["outside_pairs"][k], run.tau()))
+    if not d_all:
+        return []
+    d, f = np.concatenate(d_all), np.concatenate(f_all)
+    edges = np.array([0, 1.5, 3, 6, 10, 15, 25, 40]) * p.r
+    lines = ["", "Force between aggregates measured in the pile (compute agg/contact forces "
+             f"yes, {len(d)} pair-states), against the single-aggregate law:", "",
+             "| delta_agg / r | pairs | F_agg median (uN) | 25-75% (uN) | law (uN) | "
+             "median / law |", "|---|---|---|---|---|---|"]
+    for a, b in zip(edges[:-1], edges[1:]):
+        sel = (d >= a) & (d < b)
+        if sel.sum() < 3:
+            continue
+        med = float(np.median(f[sel]))
+        q1, q3 = np.percentile(f[sel], [25, 75])
+        law_f = float(np.median(model.aggregate_force(d[sel], law.r_agg, p)))
+        lines.append(f"| {a / p.r:g}-{b / p.r:g} | {sel.sum()} | {med * 1e6:.3g} | "
+                     f"{q1 * 1e6:.3g} to {q3 * 1e6:.3g} | {law_f * 1e6:.3g} | "
+                     f"{_ratio(med, law_f)} |")
+    lines += ["", "Contact stress of the aggregate contacts against the walls' pressure "
+              "(the restart states):", "",
+              "| phi_str | sigma_zz (Pa) | walls (Pa) | sigma_zz / walls | aggregate contacts | "
+              "pairs touching beyond 2 r_agg |", "|---|---|---|---|---|---|"]
+    for s0, sig, pw, nc, out, _ in sorted(rows):
+        lines.append(f"| {s0:.3f} | {sig:.4g} | {pw:.4g} | {_ratio(sig, pw)} | {nc:.0f} | "
+                     f"{out:.0f} |")
+    return lines
+
+
+def breaking_check(run, law):
+    """Markdown line: in stage 1 (phi_str 0.2-0.6) the energy lost at contact
+    breaks per unit of squeezed volume, -dE_break/dV, against the measured
+    pressure and the paper's P_rot."""
+    p = law.params
+    t, c = run.totals, run.curve
+    if t is None or len(t["step"]) < 5:
+        return []
+    s = np.interp(t["step"], c["step"], c["phi"]) / p.phi_agg
+    V = np.interp(t["step"], c["step"], c["L_z"]) * run.box_area()
+    out = ["", "Stage 1 as breaking: energy lost at contact breaks per squeezed volume, "
+           "-dE_break/dV (between the phi_str given), against the measured pressure and "
+           f"P_rot = {model.P_rot(law.r_agg, p):.3g} Pa (P_mid = "
+           f"{model.P_mid(law.r_agg, p):.3g} Pa):", "",
+           "| phi_str | -dE_break/dV (Pa) | measured P (Pa) | ratio |", "|---|---|---|---|"]
+    P = np.interp(t["step"], c["step"], _measured(run))
+    for a, b in ((0.2, 0.3), (0.3, 0.4), (0.4, 0.5), (0.5, 0.6)):
+        sel = np.nonzero((s >= a) & (s <= b))[0]
+        if len(sel) < 2:
+            continue
+        k0, k1 = sel[0], sel[-1]
+        dEdV = -(t["E_break"][k1] - t["E_break"][k0]) / (V[k1] - V[k0])
+        Pm = float(np.mean(P[sel]))
+        out.append(f"| {a:g}-{b:g} | {dEdV:.3g} | {Pm:.3g} | {_ratio(dEdV, Pm)} |")
+    return out
 
 
 # ---------------------------------------------------------------- figures
