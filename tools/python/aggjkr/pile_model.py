@@ -222,7 +222,8 @@ def force_check(runs, law):
         for k in range(len(forces["step"])):
             rows.append((forces["phi"][k] / p.phi_agg, forces["sigma_zz"][k],
                          0.5 * (forces["P_top"][k] + forces["P_bottom"][k]),
-                         forces["contacts"][k], forces["outside_pairs"][k], run.tau()))
+                         forces["contacts"][k], forces["outside_pairs"][k],
+                         1.0 - 2.0 * law.r_agg / forces["L_z"][k]))
     if not d_all:
         return []
     d, f = np.concatenate(d_all), np.concatenate(f_all)
@@ -242,12 +243,16 @@ def force_check(runs, law):
                      f"{q1 * 1e6:.3g} to {q3 * 1e6:.3g} | {law_f * 1e6:.3g} | "
                      f"{_ratio(med, law_f)} |")
     lines += ["", "Contact stress of the aggregate contacts against the walls' pressure "
-              "(the restart states):", "",
-              "| phi_str | sigma_zz (Pa) | walls (Pa) | sigma_zz / walls | aggregate contacts | "
-              "pairs touching beyond 2 r_agg |", "|---|---|---|---|---|---|"]
-    for s0, sig, pw, nc, out, _ in sorted(rows):
-        lines.append(f"| {s0:.3f} | {sig:.4g} | {pw:.4g} | {_ratio(sig, pw)} | {nc:.0f} | "
-                     f"{out:.0f} |")
+              "(the restart states). The sum leaves out the aggregates' contacts with the "
+              "walls: with a lever of r_agg from an aggregate's centre to the wall they would "
+              "add 2 r_agg / L_z of the pressure, so sigma_zz / walls = 1 - 2 r_agg / L_z is "
+              "what a quasi-static pile whose load runs through its aggregate contacts gives:",
+              "", "| phi_str | sigma_zz (Pa) | walls (Pa) | sigma_zz / walls | 1 - 2 r_agg / L_z | "
+              "aggregate contacts | pairs touching beyond 2 r_agg |",
+              "|---|---|---|---|---|---|---|"]
+    for s0, sig, pw, nc, out, lever in sorted(rows):
+        lines.append(f"| {s0:.3f} | {sig:.4g} | {pw:.4g} | {_ratio(sig, pw)} | {lever:.3g} | "
+                     f"{nc:.0f} | {out:.0f} |")
     return lines
 
 
