@@ -295,6 +295,9 @@ def fig_stages(path, runs, law):
         ok = _measured(run) > 0
         ax.plot(c["phi"][ok] / p.phi_agg, _measured(run)[ok], ".", ms=2, alpha=0.5,
                 label=f"run, tau = {run.tau():.2g} s")
+    c = runs[0].curve
+    ax.plot(c["phi"] / p.phi_agg, model.P_dyn(c["phi"], runs[0].v_wall(), p), color="0.6",
+            lw=0.8, label="P_dyn of the first run's squeeze")
     s = np.linspace(p.phi_min + 1e-3, 1.4, 800)
     P, _ = model.pressure(s * p.phi_agg, law.r_agg, p)
     ax.plot(s, model.P_S1(s, law.r_agg, p), "--", label="S1")
