@@ -235,10 +235,16 @@ class Run:
         return float(np.median(self.curve["L_z"] * self.curve["phi"] / phi_agg))
 
     def box_area(self):
-        """L_x L_y from the first snapshot's box."""
-        if not self.snapshots:
-            raise FormatError(f"{self.directory}: no snapshot.STEP.dump for the box size")
-        box = read_dump(next(iter(self.snapshots.values())))[0][1]
+        """L_x L_y from the box of the first snapshot, or of the contact list
+        (a run directory may leave the snapshots out)."""
+        if self.snapshots:
+            path = next(iter(self.snapshots.values()))
+        elif os.path.exists(os.path.join(self.directory, "contacts.dump")):
+            path = os.path.join(self.directory, "contacts.dump")
+        else:
+            raise FormatError(f"{self.directory}: no snapshot.STEP.dump or contacts.dump for "
+                              "the box size")
+        box = read_dump(path)[0][1]
         return float((box[0, 1] - box[0, 0]) * (box[1, 1] - box[1, 0]))
 
     def tau(self):
