@@ -7,6 +7,8 @@ assumptions (the force between aggregates measured in the pile, the
 contact stress against the walls' pressure, the energy budget, the rigid
 part of the aggregates' rotation). pile-report draws these beside its
 figure set."""
+import os
+
 import matplotlib.pyplot as plt
 import numpy as np
 
@@ -266,8 +268,9 @@ def breaking_check(run, law):
         return []
     s = np.interp(t["step"], c["step"], c["phi"]) / p.phi_agg
     V = np.interp(t["step"], c["step"], c["L_z"]) * run.box_area()
-    out = ["", "Stage 1 as breaking: energy lost at contact breaks per squeezed volume, "
-           "-dE_break/dV (between the phi_str given), against the measured pressure and "
+    name = os.path.basename(os.path.normpath(run.directory))
+    out = ["", f"Stage 1 as breaking ({name}): energy lost at contact breaks per squeezed "
+           "volume, -dE_break/dV (between the phi_str given), against the measured pressure and "
            f"P_rot = {model.P_rot(law.r_agg, p):.3g} Pa (P_mid = "
            f"{model.P_mid(law.r_agg, p):.3g} Pa):", "",
            "| phi_str | -dE_break/dV (Pa) | measured P (Pa) | ratio |", "|---|---|---|---|"]
@@ -434,7 +437,7 @@ def fig_rotation(path, runs, law):
     ax.set_yscale("log")
     ax.set_xlabel("phi_str")
     ax.set_ylabel("m/s")
-    ax.set_title("aggregate rotation: all motion about the centre against rigid-body")
+    ax.set_title("rotation: all motion about the centre, and rigid-body")
     ax.legend(fontsize=7)
     return plots.finish(fig, path)
 

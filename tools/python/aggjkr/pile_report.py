@@ -252,7 +252,8 @@ def summary(run, r_agg, p):
     """The numbers of the report as markdown lines."""
     c = run.curve
     s = c["phi"] / p.phi_agg
-    lines = [f"r_agg = {r_agg / p.r:.0f} r, tau = {run.tau():.4g} s (from L_z(t)), "
+    lines = [f"{os.path.basename(os.path.normpath(run.directory))}: "
+             f"r_agg = {r_agg / p.r:.0f} r, tau = {run.tau():.4g} s (from L_z(t)), "
              f"phi {c['phi'][0]:.4f} -> {c['phi'][-1]:.4f}, {int(c['step'][-1])} steps, "
              f"t = {c['time'][-1]:.4g} s, solid height at phi_str = 1: "
              f"{run.solid_height(p.phi_agg) / r_agg:.3f} r_agg", ""]
@@ -286,7 +287,9 @@ def summary(run, r_agg, p):
                  + ("below 10% throughout" if not over.any() else
                     f"above 10% at {over.sum()} of {above.sum()} rows (largest phi_str "
                     f"{s[over].max():.3f})"))
-    if run.totals is not None and len(run.totals["imbalance_before"]):
+    # (a run on one rank has no imbalance to report: fix balance gives 0)
+    if (run.totals is not None and len(run.totals["imbalance_before"])
+            and np.max(run.totals["imbalance_before"]) > 0):
         lines.append("load balance: max/mean grains per rank before re-partitioning "
                      f"at most {np.max(run.totals['imbalance_before']):.3f}")
     return lines
