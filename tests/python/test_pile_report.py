@@ -209,16 +209,46 @@ def test_read_dump_refuses_truncated_block(tmp_path):
         pile.read_dump(str(tmp_path / "d.dump"))
 
 
-def test_committed_run_reached_stage_3_and_redraws(tmp_path):
-    """examples/pile-compression/results holds a run to phi >= 0.65, and
-    pile-report draws every figure from what is committed there."""
+def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path):
+    """examples/pile-compression/results-aspect: two seeds of the pile at
+    the paper's aspect. Facts that a wrong commit would break: the solid
+    height N (4 pi/3) r_agg^3 / L^2 is the paper's 5.82 r_agg (L_z phi is
+    constant through the squeeze), the squeeze is exp with the stated tau,
+    the runs reach stage 3, and in stage 2 the two walls feel the same
+    pressure (quasi-static: the paper finds P_top = P_bottom there). The
+    report redraws from what is committed, the model's figures included."""
     from conftest import ROOT
-    results = os.path.join(ROOT, "examples", "pile-compression", "results")
-    run = pile.Run(results)
-    assert run.curve["phi"][-1] >= 0.65
-    drawn = pile_report.report(results, 12, str(tmp_path / "figs"))
-    assert sorted(drawn) == sorted(list(pile_report.FIGURES) + ["model_stages", "energy",
-                                                                  "summary"])
+    base = os.path.join(ROOT, "examples", "pile-compression", "results-aspect")
+    seeds = [os.path.join(base, f"r12-s{k}-t1e-5") for k in (1, 2)]
+    for d in seeds:
+        run = pile.Run(d, require_all=False)
+        c = run.curve
+        h = c["L_z"] * c["phi"] / P.phi_agg / R_AGG
+        np.testing.assert_allclose(h, 200 / 144 * 4 * np.pi / 3, rtol=1e-4)
+        assert pile.thin_pile_warning(run, R_AGG, P.phi_agg) is None
+        assert run.tau() == pytest.approx(1e-5, rel=1e-4)
+        assert c["phi"][-1] >= 0.66
+        s = c["phi"] / P.phi_agg
+        stage2 = (s >= 0.8) & (s <= 1.25)
+        mean = 0.5 * (c["P_top"] + c["P_bottom"])
+        # each output swings by ~6% between the walls; their means agree
+        # (no systematic difference: measured 0.4% and 0.002%)
+        assert abs(np.mean((c["P_top"] - c["P_bottom"])[stage2])) < 0.02 * np.mean(mean[stage2])
+    single = sorted(os.path.join(ROOT, "examples", "single-aggregate", "results", "tau1e-4",
+                                 f"r12-s{k}.csv") for k in range(1, 6))
+    drawn = pile_report.report(seeds[0], 12, str(tmp_path / "figs"), seeds=seeds[1:],
+                               single=single)
+    assert set(pile_report.FIGURES) | {"model_stages", "energy", "aggregate_force",
+                                       "contact_stress", "rotation", "summary"} == set(drawn)
+
+
+def test_the_thin_pile_is_warned_about():
+    """results/ (20 aggregates in 6 r_agg) is 2.33 r_agg high at phi_str = 1:
+    the report's warning names the cause."""
+    from conftest import ROOT
+    run = pile.Run(os.path.join(ROOT, "examples", "pile-compression", "results"))
+    text = pile.thin_pile_warning(run, R_AGG, P.phi_agg)
+    assert text is not None and "2.33 r_agg high" in text and "--n-agg paper" in text
 
 
 def make_pair(d, change):
@@ -302,7 +332,14 @@ def test_committed_friction_pair_is_one_squeeze_and_redraws(tmp_path):
         assert run.tau() == pytest.approx(2e-5, rel=1e-3)
     lines = pile_compare.table(runs, 10 * P.r)
     assert not [l for l in lines if "not reached" in l]
+    # the same pile: the same solid height in both runs, and the same dt
+    h = [run.solid_height(P.phi_agg) for run in runs]
+    assert h[0] == pytest.approx(h[1], rel=1e-9)
+    dt = [np.median(np.diff(run.curve["time"]) / np.diff(run.curve["step"])) for run in runs]
+    assert dt[0] == pytest.approx(1e-11, rel=1e-9) and dt[1] == pytest.approx(1e-11, rel=1e-9)
     for name in ("none", "wada"):
         drawn = pile_report.report(os.path.join(base, name), 10, str(tmp_path / name))
-        assert sorted(drawn) == sorted(list(pile_report.FIGURES) + ["model_stages", "energy",
-                                                                  "summary"])
+        # what the pressure figure draws is the committed curve
+        x, y = drawn["pressure"].series[r"$P_{\rm top}$"]
+        run = pile.Run(os.path.join(base, name))
+        np.testing.assert_allclose(y, run.curve["P_top"], rtol=1e-12)
