@@ -234,6 +234,12 @@ class Run:
         same at every row of a pile between walls (a check of the file)."""
         return float(np.median(self.curve["L_z"] * self.curve["phi"] / phi_agg))
 
+    def forces(self):
+        """The aggregate-force measurements (read_forces), read once."""
+        if not hasattr(self, "_forces"):
+            self._forces = read_forces(self.directory)
+        return self._forces
+
     def box_area(self):
         """L_x L_y from the box of the first snapshot, or of the contact list
         (a run directory may leave the snapshots out)."""

@@ -13,7 +13,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from . import fit, model, plots, section4
-from .pile import first_crossing, read_forces, rows_near
+from .pile import first_crossing, rows_near
 
 PHI_STR_POINTS = (0.3, 0.45, 0.6, 0.8, 1.0, 1.2)
 PHI_STAGE3 = 0.64            # the last row of the table: phi >= this
@@ -57,18 +57,20 @@ def _measured(run):
     return 0.5 * (c["P_top"] + c["P_bottom"])
 
 
+def _totals_on_curve(run, p):
+    """totals.txt's steps placed on the compression curve: phi_str and the
+    volume between the walls at each."""
+    t, c = run.totals, run.curve
+    s = np.interp(t["step"], c["step"], c["phi"]) / p.phi_agg
+    V = np.interp(t["step"], c["step"], c["L_z"]) * run.box_area()
+    return s, V
+
+
 def _window(run, p, s0):
     s = run.curve["phi"] / p.phi_agg
     if s0 is None:
         return run.curve["phi"] >= PHI_STAGE3
     return rows_near(s, s0)
-
-
-def _mean_sd(values):
-    v = np.asarray([x for x in values if np.isfinite(x)], dtype=float)
-    if v.size == 0:
-        return float("nan"), float("nan"), 0
-    return float(v.mean()), (float(v.std(ddof=1)) if v.size > 1 else float("nan")), int(v.size)
 
 
 def comparison(runs, law, params=None):
@@ -96,8 +98,8 @@ def comparison(runs, law, params=None):
             out.append(dict(s0=s0, n=0))
             continue
         s, phi = np.concatenate(s_all), np.concatenate(phi_all)
-        m, sd, n = _mean_sd(meas)
-        o, osd, _ = _mean_sd(own)
+        m, sd, n = section4.mean_sd(meas)
+        o, osd, _ = section4.mean_sd(own)
         with np.errstate(invalid="ignore"):
             out.append(dict(s0=s0, n=n, P=m, P_sd=sd, P_dyn=float(np.mean(dyn)),
                             S1=float(np.nanmean(model.P_S1(s, law.r_agg, p)))
@@ -188,7 +190,7 @@ def summary(runs, law):
                    "large aggregates)") + (f"; S3 exceeds S2 from phi_str = {s23:.3f}"
                                            if np.isfinite(s23) else "")]
     z4 = [first_crossing(run.curve["phi"] / p.phi_agg, run.curve["Z_str"], 4.0) for run in runs]
-    m, sd, n = _mean_sd(z4)
+    m, sd, n = section4.mean_sd(z4)
     lines.append(f"<Z_str> first reaches 4 at phi_str = {_g(m)}"
                  + (f" ± {_g(sd, 2)}" if np.isfinite(sd) else "")
                  + f" ({', '.join(_g(z) for z in z4)}; the paper's law (6/0.64) phi_str: 0.427)")
@@ -215,7 +217,7 @@ def force_check(runs, law):
     p = law.params
     d_all, f_all, rows = [], [], []
     for run in runs:
-        forces, dumps = read_forces(run.directory)
+        forces, dumps = run.forces()
         if forces is None:
             continue
         for t in dumps.values():
@@ -266,8 +268,7 @@ def breaking_check(run, law):
     t, c = run.totals, run.curve
     if t is None or len(t["step"]) < 5:
         return []
-    s = np.interp(t["step"], c["step"], c["phi"]) / p.phi_agg
-    V = np.interp(t["step"], c["step"], c["L_z"]) * run.box_area()
+    s, V = _totals_on_curve(run, p)
     name = os.path.basename(os.path.normpath(run.directory))
     out = ["", f"Stage 1 as breaking ({name}): energy lost at contact breaks per squeezed "
            "volume, -dE_break/dV (between the phi_str given), against the measured pressure and "
@@ -324,7 +325,7 @@ def fig_aggregate_force(path, runs, law):
     fig, ax = plt.subplots(figsize=(6, 4.2))
     d_all, f_all = [], []
     for run in runs:
-        forces, dumps = read_forces(run.directory)
+        forces, dumps = run.forces()
         if forces is None:
             continue
         phi_of = dict(zip(forces["step"].astype(int), forces["phi"]))
@@ -354,7 +355,7 @@ def fig_contact_stress(path, runs, law):
     fig, ax = plt.subplots(figsize=(6, 4.2))
     got = False
     for run in runs:
-        forces, _ = read_forces(run.directory)
+        forces, _ = run.forces()
         if forces is None:
             continue
         got = True
@@ -381,19 +382,18 @@ def fig_energy(path, runs, law):
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2))
     for run in runs[:1]:
         t, c = run.totals, run.curve
-        s = np.interp(t["step"], c["step"], c["phi"]) / p.phi_agg
+        s, V = _totals_on_curve(run, p)
         ax.plot(s, t["W_top"], "k-", label="work of the top wall")
         lost = t["E_damp"] + t["E_damp_wall"] + t["E_break"] + t["E_break_wall"]
         ax.plot(s, t["E_damp"] + t["E_damp_wall"], label="damping (grains + walls)")
         ax.plot(s, t["E_break"] + t["E_break_wall"], label="contact breaks")
-        forces, _ = read_forces(run.directory)
+        forces, _ = run.forces()
         if forces is not None and len(forces["step"]):
             stored = forces["pair_energy"] + forces["wall_energy"]
             k = np.interp(forces["step"], t["step"], lost)
             ax.plot(forces["phi"] / p.phi_agg, k + stored - stored[0], "s", mfc="none",
                     label="lost + change of stored energy")
         # stage 1: break energy per unit squeezed volume, -dE_break/dV
-        V = np.interp(t["step"], c["step"], c["L_z"]) * run.box_area()
         with np.errstate(divide="ignore", invalid="ignore"):
             dEdV = -np.gradient(t["E_break"], V)
         ok = (s > 0.2) & (s < 0.7) & np.isfinite(dEdV)
@@ -425,7 +425,7 @@ def fig_rotation(path, runs, law):
         c = run.curve
         ok = c["step"] > c["step"][0]      # the resting first row
         ax.plot(c["phi"][ok] / p.phi_agg, c["V_rot"][ok], "-", lw=0.8, label="V_rot,RMS (paper)")
-        forces, _ = read_forces(run.directory)
+        forces, _ = run.forces()
         if forces is not None:
             got = True
             ax.plot(forces["phi"] / p.phi_agg, forces["V_rot"], "o", mfc="none",
