@@ -1111,15 +1111,8 @@ double PairAggJKR::single(int i, int j, int itype, int jtype, double rsq, double
   const bool was = (state > 0) || (state < 0 && delta >= 0.0);
   if (!AggJKR::in_contact(c, was, delta)) return 0.0;
 
-  double **v = atom->v;
-  double **x = atom->x;
-  const double rinv = 1.0 / r;
-  const double delta_rate = -((v[i][0] - v[j][0]) * (x[i][0] - x[j][0]) +
-                              (v[i][1] - v[j][1]) * (x[i][1] - x[j][1]) +
-                              (v[i][2] - v[j][2]) * (x[i][2] - x[j][2])) *
-      rinv;
-  const AggJKR::ContactForce cf = AggJKR::contact_force(c, delta, delta_rate);
-  fforce = (cf.elastic + cf.damping) * rinv;
+  const AggJKR::ContactForce cf = normal_force(i, j, c, r);
+  fforce = (cf.elastic + cf.damping) / r;
   svector[1] = cf.a;
   svector[2] = cf.elastic;
   svector[3] = cf.damping;
@@ -1145,17 +1138,29 @@ PairAggJKR *PairAggJKR::instance(LAMMPS *lmp, const std::string &who)
   return nullptr;
 }
 
+/* the JKR and damping force of grains i and j in contact c at centre
+   distance r, from their positions and velocities now (single() and
+   contact_fpair(); the force loop has its vectorised batch) */
+
+AggJKR::ContactForce PairAggJKR::normal_force(int i, int j, const Contact &c, double r) const
+{
+  double **v = atom->v;
+  double **x = atom->x;
+  const double delta_rate = -((v[i][0] - v[j][0]) * (x[i][0] - x[j][0]) +
+                              (v[i][1] - v[j][1]) * (x[i][1] - x[j][1]) +
+                              (v[i][2] - v[j][2]) * (x[i][2] - x[j][2])) /
+      r;
+  return AggJKR::contact_force(c, atom->radius[i] + atom->radius[j] - r, delta_rate);
+}
+
 double PairAggJKR::contact_fpair(int i, int j, double dx, double dy, double dz) const
 {
-  const double radi = atom->radius[i], radj = atom->radius[j];
   const double r = sqrt(dx * dx + dy * dy + dz * dz);
-  double **v = atom->v;
-  const double delta_rate =
-      -((v[i][0] - v[j][0]) * dx + (v[i][1] - v[j][1]) * dy + (v[i][2] - v[j][2]) * dz) / r;
   const int itype = atom->type[i], jtype = atom->type[j];
-  const Contact c = fixed_flag[itype][jtype] ? fixed_contact[itype][jtype]
-                                             : pair_contact(itype, jtype, radi, radj);
-  const AggJKR::ContactForce cf = AggJKR::contact_force(c, radi + radj - r, delta_rate);
+  const Contact c = fixed_flag[itype][jtype]
+      ? fixed_contact[itype][jtype]
+      : pair_contact(itype, jtype, atom->radius[i], atom->radius[j]);
+  const AggJKR::ContactForce cf = normal_force(i, j, c, r);
   return (cf.elastic + cf.damping) / r;
 }
 

@@ -181,6 +181,7 @@ class PairAggJKR : public Pair {
   void check_threads_and_cores();
   void check_radii_within_cutoff();
   int find_touch(int, int) const;
+  AggJKR::ContactForce normal_force(int i, int j, const AggJKR::Contact &, double r) const;
 };
 
 }    // namespace LAMMPS_NS
