@@ -10,12 +10,12 @@ import sys
 
 import numpy as np
 
-from aggjkr import pile
-from aggjkr.readers import read_ave_time
+from aggjkr.io import pile_run
+from aggjkr.io.readers import read_ave_time
 
 
 def main():
-    base = pile.read_curve(sys.argv[1])
+    base = pile_run.read_curve(sys.argv[1])
     t = read_ave_time(sys.argv[2])
     cols = list(t)
     other = {"step": t[cols[0]], "phi": t[cols[3]], "P": 0.5 * (t[cols[4]] + t[cols[5]]),

@@ -7,7 +7,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from aggjkr import jkr
+from aggjkr.physics import jkr
 
 ROOT = os.environ.get("AGGJKR_ROOT", os.path.join(os.path.dirname(__file__), "..", ".."))
 POTENTIALS = os.path.join(ROOT, "potentials")
@@ -83,6 +83,19 @@ def jkr_stat(lmp, k, compute="jkr"):
     """Entry k (1-based, as c_jkr[k]) of the pair's global vector."""
     from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
     return float(lmp.numpy.extract_compute(compute, LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR)[k - 1])
+
+
+def fix_vector(lmp, fix_id, n):
+    """Global vector of a fix (0-based entries 0..n-1)."""
+    from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
+    return np.array([lmp.extract_fix(fix_id, LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR, k)
+                     for k in range(n)])
+
+
+def compute_vector(lmp, compute_id):
+    """Global vector of a compute."""
+    from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
+    return np.array(lmp.numpy.extract_compute(compute_id, LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR))
 
 
 def force_on(lmp, tag):

@@ -11,7 +11,7 @@ import os
 import numpy as np
 import pytest
 
-from aggjkr.readers import compute_vector
+from conftest import compute_vector
 from conftest import ICE_FILE, MASS, run_lmp
 from test_computes import BOX, RAGG, add_aggregate, array, ring
 

@@ -8,7 +8,9 @@ import subprocess
 import numpy as np
 import pytest
 
-from aggjkr import fit, jkr, model, plots, readers
+from aggjkr.io import readers
+from aggjkr.physics import fit, jkr, model
+from aggjkr.reports import plots
 from conftest import R_GRAIN, new_lammps, place, two_grains
 
 r = R_GRAIN
@@ -344,7 +346,7 @@ def test_section4_table_and_scaling_figure(tmp_path):
     """Runs drawn from the section-4 law with known k and F_max (1% noise):
     the fits return them, the means and sds are numpy's, a run that ends on
     its linear branch shows no F_max, and the figure draws the paper's laws."""
-    from aggjkr import section4
+    from aggjkr.reports import single_aggregate
     truth = {(16, 1): (2.4, 1.3e-6), (16, 2): (2.8, 1.1e-6), (32, 1): (5.5, 5.0e-6),
              (32, 2): (5.1, 4.6e-6)}
     paths = []
@@ -356,7 +358,7 @@ def test_section4_table_and_scaling_figure(tmp_path):
     p = tmp_path / "r32-s3.csv"
     _write_run(p, 5.3, 5e-6, 32 * r, 0.9e-6, seed=3)
     paths.append(str(p))
-    runs = [section4.summarize(p) for p in paths]
+    runs = [single_aggregate.summarize(p) for p in paths]
     by = {(x.r_agg_r, x.seed): x for x in runs}
     for key, (k, F) in truth.items():
         assert by[key].k == pytest.approx(k, rel=0.02)
@@ -365,13 +367,13 @@ def test_section4_table_and_scaling_figure(tmp_path):
         assert by[key].Z_start == pytest.approx(8.4)
         assert by[key].tau == pytest.approx(1e-4, rel=1e-9)
     assert np.isnan(by[(32, 3)].F_max) and by[(32, 3)].k == pytest.approx(5.3, rel=0.02)
-    text = section4.table(runs)
+    text = single_aggregate.table(runs)
     assert "not reached by 0.9 um" in text
     ks = [by[(32, s)].k for s in (1, 2, 3)]
     assert f"| 32 r | mean ± sd of 3 | {np.mean(ks):.3g} ± {np.std(ks, ddof=1):.2g} |" in text
     Fs = [by[(32, s)].F_max for s in (1, 2)]
     assert f"{np.mean(Fs) * 1e6:.3g} ± {np.std(Fs, ddof=1) * 1e6:.2g} (2 with a plateau)" in text
-    fig = section4.scaling_figure(str(tmp_path / "s4.png"), runs)
+    fig = single_aggregate.scaling_figure(str(tmp_path / "s4.png"), runs)
     assert "tau = 1e-4 s" in fig.titles[0]
     x, y = fig.series["mean (k)"]
     np.testing.assert_allclose(x, [16, 32])
@@ -379,7 +381,59 @@ def test_section4_table_and_scaling_figure(tmp_path):
     x, y = fig.series["paper: 5 µN $\\times\\ (r_{\\rm agg}/32r)^2$"]
     np.testing.assert_allclose(y, 5.0 * (x / 32) ** 2, rtol=1e-12)
     with pytest.raises(ValueError, match="r_agg and seed"):
-        section4.name_of(str(tmp_path / "force.csv"))
+        single_aggregate.name_of(str(tmp_path / "force.csv"))
+
+
+def test_force_curves_figure_draws_every_seed_with_the_mean_fit(tmp_path):
+    """The paper's Figs. 15, 16, 19: one figure per r_agg with each seed's
+    curve, the law at the seeds' mean k and F_max, and the paper's law; the
+    CLI writes one per r_agg; runs of two r_agg in one figure are refused."""
+    from aggjkr.cli import main
+    from aggjkr.reports import single_aggregate
+    truth = {1: (2.4, 1.3e-6), 2: (2.8, 1.1e-6), 3: (2.6, 1.2e-6)}
+    paths = []
+    for seed, (k, F) in truth.items():
+        p = tmp_path / f"r16-s{seed}.csv"
+        _write_run(p, k, F, 16 * r, 1.5e-6, seed=seed)
+        paths.append(str(p))
+    runs = [single_aggregate.summarize(p) for p in paths]
+    fig = single_aggregate.force_curves_figure(str(tmp_path / "c.png"), runs)
+    assert "Fig. 19" in fig.titles[0]
+    for seed in truth:
+        assert f"seed {seed}" in fig.series and f"seed {seed} [1]" in fig.series
+    law = next(v for k, v in fig.series.items() if k.startswith("law, mean fit of 3"))
+    assert law[1].max() * 1e-6 == pytest.approx(np.mean([x.F_max for x in runs]), rel=1e-12)
+    assert law[1].max() * 1e-6 == pytest.approx(np.mean([F for _, F in truth.values()]), rel=0.02)
+    x, y = next(v for k, v in fig.series.items() if k.startswith("paper's law at 16 r"))
+    assert y.max() == pytest.approx(5.0 / 4, rel=1e-12)          # 5 uN (16/32)^2
+    other = tmp_path / "r32-s1.csv"
+    _write_run(other, 5.0, 5e-6, 32 * r, 2e-6, seed=1)
+    with pytest.raises(ValueError, match="one r_agg"):
+        single_aggregate.force_curves_figure(str(tmp_path / "d.png"),
+                                             runs + [single_aggregate.summarize(str(other))])
+    out = tmp_path / "curves"
+    assert main(["section4", *paths, str(other), "--out", str(tmp_path / "s.png"),
+                 "--curves", str(out)]) == 0
+    assert sorted(os.listdir(out)) == ["force_curves_r16.png", "force_curves_r32.png"]
+
+
+def test_jkr_law_figure_is_the_contact_law():
+    """The paper's Fig. 3, against the law written out here: delta/delta0 =
+    3 x^2 - 2 x^(1/2) and F/Fc = 4 x^3 - 4 x^(3/2) on the drawn branch, the
+    contact forming at delta = 0 with F = -8/9 Fc and breaking at
+    -(9/16)^(1/3) delta0 from a = 6^(-2/3) a0."""
+    import tempfile
+    with tempfile.TemporaryDirectory() as d:
+        fig = plots.jkr_law(os.path.join(d, "jkr.png"))
+    s, x = fig.series["in contact"]
+    np.testing.assert_allclose(s, 3 * x ** 2 - 2 * np.sqrt(x), atol=1e-12)
+    s2, F = fig.series["in contact [1]"]
+    np.testing.assert_allclose(F, 4 * x ** 3 - 4 * x ** 1.5, atol=1e-12)
+    assert x.min() == pytest.approx(6 ** (-2 / 3), rel=1e-9)
+    brk = next(v for k, v in fig.series.items() if k.startswith("contact breaks") and "[1]" not in k)
+    np.testing.assert_allclose(brk[0], -(9 / 16) ** (1 / 3), rtol=1e-12)
+    forms = fig.series["contact forms (approach) [1]"]
+    assert forms[1][1] == pytest.approx(-8 / 9, rel=1e-9)
 
 
 def test_section4_refuses_a_csv_without_the_columns(tmp_path):
@@ -412,7 +466,7 @@ def test_friction_pairs_runs_by_seed_and_reports_the_change(tmp_path):
     frictional one 3x stiffer with twice the plateau for the same seed;
     the table gives both fits and the change, pairs only matching seeds,
     and the figure draws each pair."""
-    from aggjkr import friction
+    from aggjkr.reports import friction
     plain, wada = tmp_path / "plain", tmp_path / "wada"
     plain.mkdir()
     wada.mkdir()
@@ -490,7 +544,7 @@ def test_first_failure_finds_the_peak_the_trough_and_the_climb(tmp_path):
     force after it, <Z_agg> at both, and the slope of the straight climb;
     a curve that only hardens has no failure."""
     from types import SimpleNamespace
-    from aggjkr import friction, readers
+    from aggjkr.reports import friction
     p = tmp_path / "r16-s1.csv"
     d_peak = _write_failing_run(p)
     curve = readers.read_csv(str(p))
@@ -515,7 +569,7 @@ def test_friction_rate_puts_one_seed_at_two_taus_side_by_side(tmp_path):
     failures and their difference, F_top near 1 um (the hardening line's
     value there: a window mean of a straight line is its middle) and at the
     end; runs given the wrong way round are refused."""
-    from aggjkr import friction
+    from aggjkr.reports import friction
     slow, fast = tmp_path / "slow", tmp_path / "fast"
     slow.mkdir()
     fast.mkdir()

@@ -7,7 +7,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from aggjkr.readers import compute_vector
+from conftest import compute_vector
 from conftest import BIN, ICE_FILE, MASS, R_GRAIN, new_lammps, run_lmp
 
 RAGG = 1.0e-6      # aggregate radius used by the computes here
@@ -228,7 +228,7 @@ def test_mpi_matches_serial_on_a_pile(tmp_path, pile10):
     contacts by a margin and round-off cannot decide them; some of them are
     made through the periodic images in x and y, and after the squeeze
     grains of different aggregates touch."""
-    from aggjkr.datafile import DataFile
+    from aggjkr.io.datafile import DataFile
     d = DataFile(pile10)
     R, L = 1.1e-6, d.lengths
     centres = np.array([d.unwrapped()[d.mol == m].mean(axis=0) for m in np.unique(d.mol)])

@@ -6,7 +6,7 @@ import os
 import numpy as np
 import pytest
 
-from aggjkr import jkr
+from aggjkr.physics import jkr
 from conftest import (BIN, ICE_FILE, ICE_PAIR, MASS, R_GRAIN, force_on, jkr_stat, needs_lammps,
                       new_lammps, place, read_state, roots_force, run_lmp, two_grains)
 

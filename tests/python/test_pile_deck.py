@@ -9,7 +9,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from aggjkr import readers
+from aggjkr.io import readers
 from conftest import LMP, MPIRUN, POTENTIALS, ROOT, needs_lammps, new_lammps
 
 DECK = os.path.join(ROOT, "examples", "pile-compression", "in.pile-compression")

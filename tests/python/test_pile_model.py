@@ -5,7 +5,9 @@ of the model's, and on single-aggregate curves of a known force law."""
 import numpy as np
 import pytest
 
-from aggjkr import model, pile, pile_model
+from aggjkr.io import pile_run
+from aggjkr.physics import model
+from aggjkr.reports import pile_model
 from test_pile_report import R_AGG, curve_rows, make_run
 
 P = model.DEFAULT
@@ -53,7 +55,7 @@ def stage2_run(d, factor, law):
     P2 = model.P_S2(s, R_AGG, law.params)
     rows[:, 4] = rows[:, 5] = factor * P2
     make_run(d, rows)
-    return pile.Run(str(d))
+    return pile_run.PileRun(str(d))
 
 
 def test_comparison_and_implied_c2(tmp_path):

@@ -7,9 +7,11 @@ import os
 import numpy as np
 import pytest
 
-from aggjkr import model, pile, pile_compare, pile_report
-from aggjkr.__main__ import main
-from aggjkr.readers import FormatError
+from aggjkr.cli import main
+from aggjkr.io import pile_run
+from aggjkr.io.readers import FormatError
+from aggjkr.physics import model
+from aggjkr.reports import pile_compare, pile_report
 
 P = model.DEFAULT
 R_AGG_R = 12
@@ -98,7 +100,7 @@ def make_run(d, rows=None):
 
 def test_summary_numbers_against_their_definitions(tmp_path):
     make_run(tmp_path)
-    run = pile.Run(str(tmp_path))
+    run = pile_run.PileRun(str(tmp_path))
     # tau recovered from L_z(t)
     assert run.tau() == pytest.approx(TAU, rel=1e-9)
     # the wall speed from the rows is L_z / tau, so P_dyn falls as 1/phi
@@ -107,13 +109,13 @@ def test_summary_numbers_against_their_definitions(tmp_path):
     pd = model.P_dyn(run.curve["phi"], v)
     assert pd[-2] / pd[1] == pytest.approx(run.curve["phi"][1] / run.curve["phi"][-2], rel=1e-3)
     # measured = model by construction: every reached ratio is 1
-    for s0, pt, pb, pm, stage, ratio in pile.pressure_table(run, R_AGG):
+    for s0, pt, pb, pm, stage, ratio in pile_run.pressure_table(run, R_AGG):
         if s0 <= 1.3:
             assert ratio == pytest.approx(1.0, rel=0.02), s0
     # (6/0.64) phi_str reaches 4 at phi_str = 4 * 0.64 / 6
     s = run.curve["phi"] / P.phi_agg
-    assert pile.first_crossing(s, run.curve["Z_str"], 4.0) == pytest.approx(0.64 * 4 / 6, abs=2e-3)
-    assert pile.rotation_drop(s, run.curve["V_rot"]) == pytest.approx(0.5, abs=0.01)
+    assert pile_run.first_crossing(s, run.curve["Z_str"], 4.0) == pytest.approx(0.64 * 4 / 6, abs=2e-3)
+    assert pile_run.rotation_drop(s, run.curve["V_rot"]) == pytest.approx(0.5, abs=0.01)
 
 
 def test_exp_squeeze_dynamic_pressure_falls_with_phi():
@@ -157,7 +159,7 @@ def test_report_writes_every_figure_and_table(tmp_path):
     assert "tau = 2.5e-05 s" in text
     assert "| 0.6 |" in text and "not reached" not in text.split("| 1.2 |")[0]
     # the snapshots chosen are those nearest the paper's phi values
-    chosen = [phi for _, phi in pile_report._snapshot_choice(pile.Run(str(run_dir)))]
+    chosen = [phi for _, phi in pile_report._snapshot_choice(pile_run.PileRun(str(run_dir)))]
     assert chosen[0] == pytest.approx(PHI0, rel=1e-6)
     assert min(abs(np.array(chosen) - 0.292)) < 0.02
 
@@ -173,7 +175,7 @@ def test_repeated_rows_kept_once(tmp_path):
             f.write(" ".join(f"{int(r[0])}" if k == 0 else f"{v:.10g}" for k, v in enumerate(r))
                     + "\n")
     with pytest.warns(UserWarning, match="10 repeated step"):
-        c = pile.read_curve(str(tmp_path / "compression.txt"))
+        c = pile_run.read_curve(str(tmp_path / "compression.txt"))
     assert list(c["step"]) == list(rows[:, 0])
 
 
@@ -206,7 +208,7 @@ def test_read_dump_refuses_truncated_block(tmp_path):
     lines = (tmp_path / "d.dump").read_text().splitlines()
     (tmp_path / "d.dump").write_text("\n".join(lines[:-1]) + "\n")
     with pytest.raises(FormatError, match="3 of 4 rows"):
-        pile.read_dump(str(tmp_path / "d.dump"))
+        pile_run.read_dump(str(tmp_path / "d.dump"))
 
 
 def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path):
@@ -221,11 +223,11 @@ def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path):
     base = os.path.join(ROOT, "examples", "pile-compression", "results-aspect")
     seeds = [os.path.join(base, f"r12-s{k}-t1e-5") for k in (1, 2)]
     for d in seeds:
-        run = pile.Run(d, require_all=False)
+        run = pile_run.PileRun(d, require_all=False)
         c = run.curve
         h = c["L_z"] * c["phi"] / P.phi_agg / R_AGG
         np.testing.assert_allclose(h, 200 / 144 * 4 * np.pi / 3, rtol=1e-4)
-        assert pile.thin_pile_warning(run, R_AGG, P.phi_agg) is None
+        assert pile_run.thin_pile_warning(run, R_AGG, P.phi_agg) is None
         assert run.tau() == pytest.approx(1e-5, rel=1e-4)
         assert c["phi"][-1] >= 0.66
         s = c["phi"] / P.phi_agg
@@ -246,8 +248,8 @@ def test_the_thin_pile_is_warned_about():
     """results/ (20 aggregates in 6 r_agg) is 2.33 r_agg high at phi_str = 1:
     the report's warning names the cause."""
     from conftest import ROOT
-    run = pile.Run(os.path.join(ROOT, "examples", "pile-compression", "results"))
-    text = pile.thin_pile_warning(run, R_AGG, P.phi_agg)
+    run = pile_run.PileRun(os.path.join(ROOT, "examples", "pile-compression", "results"))
+    text = pile_run.thin_pile_warning(run, R_AGG, P.phi_agg)
     assert text is not None and "2.33 r_agg high" in text and "--n-agg paper" in text
 
 
@@ -304,7 +306,7 @@ def test_pile_compare_against_known_curves(tmp_path, capsys):
     _, p_without = drawn.series["frictionless" + label]
     _, p_with = drawn.series["tangential wada" + label]
     np.testing.assert_allclose(p_with, 3 * p_without, rtol=1e-9)
-    np.testing.assert_allclose(p_without, pile.running_mean(rows[:, 3], rows[:, 4]), rtol=1e-9)
+    np.testing.assert_allclose(p_without, pile_run.running_mean(rows[:, 3], rows[:, 4]), rtol=1e-9)
     assert out.exists()
 
 
@@ -341,5 +343,5 @@ def test_committed_friction_pair_is_one_squeeze_and_redraws(tmp_path):
         drawn = pile_report.report(os.path.join(base, name), 10, str(tmp_path / name))
         # what the pressure figure draws is the committed curve
         x, y = drawn["pressure"].series[r"$P_{\rm top}$"]
-        run = pile.Run(os.path.join(base, name))
+        run = pile_run.PileRun(os.path.join(base, name))
         np.testing.assert_allclose(y, run.curve["P_top"], rtol=1e-12)

@@ -8,8 +8,8 @@ import tempfile
 import numpy as np
 import pytest
 
-from aggjkr import jkr
-from aggjkr.readers import compute_vector, fix_vector
+from aggjkr.physics import jkr
+from conftest import compute_vector, fix_vector
 from conftest import (ICE_FILE, ICE_PAIR, R_GRAIN, TWO_GRAINS, force_on, grain_box, jkr_stat,
                       LAMMPS_DATE, needs_lammps, new_lammps, roots_force)
 

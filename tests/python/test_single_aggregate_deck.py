@@ -9,7 +9,7 @@ import subprocess
 
 import numpy as np
 
-from aggjkr import readers
+from aggjkr.io import readers
 from conftest import BIN, LMP, POTENTIALS, ROOT
 
 HERE = os.path.join(ROOT, "examples", "single-aggregate")

@@ -395,7 +395,7 @@ def test_wall_sliding_spring_and_limit():
         tq = np.array(lmp.numpy.extract_atom("torque")[0])
         assert tq[1] == pytest.approx(-(R_GRAIN - WALL.delta0) * f[0], rel=1e-12)
     assert speed * 40 * 50 * DT > 3 * SLIDE_CRIT_WALL
-    from aggjkr.readers import fix_vector
+    from conftest import fix_vector
     slip = fix_vector(lmp, "walls", 16)[15]
     limit = K_SLIDE_WALL * SLIDE_CRIT_WALL
     assert slip == pytest.approx(limit * (speed * 40 * 50 * DT - SLIDE_CRIT_WALL), rel=1e-6)

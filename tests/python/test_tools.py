@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from aggjkr import jkr
-from aggjkr.datafile import DataFile
+from aggjkr.physics import jkr
+from aggjkr.io.datafile import DataFile
 
 BUILD = os.path.join(os.environ["AGGJKR_BIN"], "aggjkr-build")
 r = 1e-7

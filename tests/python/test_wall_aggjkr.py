@@ -8,7 +8,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from aggjkr import jkr
+from aggjkr.physics import jkr
 from conftest import (BIN, ICE_FILE, ICE_WALL, R_GRAIN, grain_box, new_lammps, read_state,
                       roots_force, run_lmp)
 
@@ -28,7 +28,7 @@ fix_modify walls energy yes
 
 
 def wall_vector(lmp, n=15):
-    from aggjkr.readers import fix_vector
+    from conftest import fix_vector
     return fix_vector(lmp, "walls", n)
 
 

@@ -2,19 +2,10 @@
 """aggjkr: analysis of USER-AGGJKR runs (LAMMPS) and the semi-analytic model
 of Arakawa, Furuichi & Nishiura for hierarchical granular piles.
 
-Modules
--------
-jkr      numpy twin of src/USER-AGGJKR/aggjkr_jkr_law.h (the JKR contact law)
-datafile read the LAMMPS data files written by aggjkr-build
-model    the semi-analytic compression model (sections 4-5)
-fit      fits of the model to runs, with uncertainties
-readers  LAMMPS log, fix print CSV and fix ave/time readers
-plots    PNG plots
-section4, friction           single-aggregate reports
-pile, pile_report, pile_compare, pile_model
-                             pile runs: files, the paper's figure set, two runs
-                             side by side, the runs against the model
+Laid out by role:
+  physics/  jkr, model, fit            the laws and the model, no files
+  io/       readers, datafile, pile_run   what LAMMPS and aggjkr-build write
+  reports/  single_aggregate, friction, pile_report, pile_model,
+            pile_compare, model_report, plots   figures and tables
+  cli       python3 -m aggjkr COMMAND (each report registers its commands)
 """
-
-__all__ = ["jkr", "datafile", "model", "fit", "readers", "plots", "section4", "friction",
-           "pile", "pile_report", "pile_compare", "pile_model"]

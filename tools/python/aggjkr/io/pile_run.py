@@ -26,7 +26,7 @@ import warnings
 
 import numpy as np
 
-from . import model
+from ..physics import model
 from .readers import FormatError, read_ave_time, read_ave_time_vector
 
 CURVE_COLUMNS = ("step", "time", "L_z", "phi", "P_top", "P_bottom", "Z_str", "delta_agg",
@@ -198,7 +198,7 @@ def read_snapshot(path):
     return step, box, t
 
 
-class Run:
+class PileRun:
     """A run directory of in.pile-compression, every file read and checked."""
 
     def __init__(self, directory, require_all=True):

@@ -12,8 +12,9 @@ import os
 import matplotlib.pyplot as plt
 import numpy as np
 
-from . import fit, model, plots, section4
-from .pile import first_crossing, rows_near
+from ..io.pile_run import first_crossing, rows_near
+from ..physics import fit, model
+from . import plots, single_aggregate
 
 PHI_STR_POINTS = (0.3, 0.45, 0.6, 0.8, 1.0, 1.2)
 PHI_STAGE3 = 0.64            # the last row of the table: phi >= this
@@ -27,18 +28,18 @@ class ForceLaw:
     def __init__(self, r_agg, csvs=None, params=None):
         p = params or model.DEFAULT
         self.r_agg = r_agg
-        self.runs = [section4.summarize(c, p) for c in (csvs or [])]
+        self.runs = [single_aggregate.summarize(c, p) for c in (csvs or [])]
         for r in self.runs:
             if abs(r.r_agg_r * p.r - r_agg) > 1e-3 * r_agg:
                 raise ValueError(f"{r.path}: a single aggregate of {r.r_agg_r} r, not "
                                  f"{r_agg / p.r:g} r")
         if self.runs:
-            self.k, self.k_sd, _ = section4.mean_sd(r.k for r in self.runs)
-            self.F, self.F_sd, self.nF = section4.mean_sd(r.F_max for r in self.runs)
+            self.k, self.k_sd, _ = single_aggregate.mean_sd(r.k for r in self.runs)
+            self.F, self.F_sd, self.nF = single_aggregate.mean_sd(r.F_max for r in self.runs)
             if not np.isfinite(self.F):
                 raise ValueError("no single-aggregate run reached its plateau F_max")
             self.source = (f"fitted to {len(self.runs)} single aggregates of "
-                           f"{r_agg / p.r:g} r ({section4.tau_label(self.runs)})")
+                           f"{r_agg / p.r:g} r ({single_aggregate.tau_label(self.runs)})")
         else:
             self.k, self.F = float(model.k_agg(r_agg, p)), float(model.F_max(r_agg, p))
             self.k_sd = self.F_sd = float("nan")
@@ -98,8 +99,8 @@ def comparison(runs, law, params=None):
             out.append(dict(s0=s0, n=0))
             continue
         s, phi = np.concatenate(s_all), np.concatenate(phi_all)
-        m, sd, n = section4.mean_sd(meas)
-        o, osd, _ = section4.mean_sd(own)
+        m, sd, n = single_aggregate.mean_sd(meas)
+        o, osd, _ = single_aggregate.mean_sd(own)
         with np.errstate(invalid="ignore"):
             out.append(dict(s0=s0, n=n, P=m, P_sd=sd, P_dyn=float(np.mean(dyn)),
                             S1=float(np.nanmean(model.P_S1(s, law.r_agg, p)))
@@ -190,7 +191,7 @@ def summary(runs, law):
                    "large aggregates)") + (f"; S3 exceeds S2 from phi_str = {s23:.3f}"
                                            if np.isfinite(s23) else "")]
     z4 = [first_crossing(run.curve["phi"] / p.phi_agg, run.curve["Z_str"], 4.0) for run in runs]
-    m, sd, n = section4.mean_sd(z4)
+    m, sd, n = single_aggregate.mean_sd(z4)
     lines.append(f"<Z_str> first reaches 4 at phi_str = {_g(m)}"
                  + (f" ± {_g(sd, 2)}" if np.isfinite(sd) else "")
                  + f" ({', '.join(_g(z) for z in z4)}; the paper's law (6/0.64) phi_str: 0.427)")

@@ -12,17 +12,15 @@ import shutil
 import sys
 import tempfile
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.collections import PatchCollection
+from matplotlib.patches import Circle
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.collections import PatchCollection  # noqa: E402
-from matplotlib.patches import Circle  # noqa: E402
-
-from . import model, pile_model, plots  # noqa: E402
-from .pile import (Run, first_crossing, mean_pressure, nearest, pressure_table,  # noqa: E402
-                   read_snapshot, rotation_drop, thin_pile_warning)
+from ..io.pile_run import (PileRun, first_crossing, mean_pressure, nearest,
+                           pressure_table, read_snapshot, rotation_drop, thin_pile_warning)
+from ..physics import model
+from . import pile_model, plots
 
 # phi of the paper's snapshot figures (Figs. 2, 5: initial, 0.160, 0.292,
 # 0.532) and of its phi_sect(z) figure (Fig. 6); phi_str of its delta_agg
@@ -304,8 +302,8 @@ def report(directory, r_agg_r, outdir, params=None, seeds=(), single=()):
     paper's scaled laws without them)."""
     p = params or model.DEFAULT
     r_agg = r_agg_r * p.r
-    run = Run(directory)
-    others = [Run(d, require_all=False) for d in seeds]
+    run = PileRun(directory)
+    others = [PileRun(d, require_all=False) for d in seeds]
     law = pile_model.ForceLaw(r_agg, single, p)
     thin = thin_pile_warning(run, r_agg, p.phi_agg)
     if thin:
@@ -348,3 +346,20 @@ def report(directory, r_agg_r, outdir, params=None, seeds=(), single=()):
         return written
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
+
+
+def _pile_report(a):
+    for path in report(a.dir, a.r_agg, a.out, seeds=a.seeds, single=a.single).values():
+        print(f"wrote {path}")
+
+
+def register(sub):
+    s = sub.add_parser("pile-report", help="the paper's figure set and a summary table from a "
+                       "run of examples/pile-compression; the runs against the model")
+    s.add_argument("dir")
+    s.add_argument("--r-agg", type=float, required=True, help="in grain radii")
+    s.add_argument("--out", required=True)
+    s.add_argument("--seeds", nargs="+", default=(), help="runs of other seeds, same r_agg")
+    s.add_argument("--single", nargs="+", default=(),
+                   help="single-aggregate force.csv files of this r_agg (the model's force law)")
+    s.set_defaults(run=_pile_report)

@@ -9,14 +9,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import fit, model, plots, readers
+from ..io import readers
+from ..physics import fit, model
+from . import plots
 
 # run names carry r_agg in grain radii and the seed: r32-s1.csv, out-r32-s1-t1e-4/force.csv
 RUN_NAME = re.compile(r"r(\d+)-s(\d+)")
 
 
 @dataclass
-class Run:
+class SingleAggregateRun:
     path: str
     r_agg_r: int          # aggregate radius in grain radii
     seed: int
@@ -50,7 +52,7 @@ def summarize(path, params=None):
     res = fit.fit_aggregate_force(d["delta_wall"], d["F_top"], R, params=p)
     beyond = d["delta_wall"] > p.delta_off_r * p.r
     top = np.sum(d["F_top"][beyond])
-    return Run(path, r_agg_r, seed, res.values["k_agg"], res.errors["k_agg"],
+    return SingleAggregateRun(path, r_agg_r, seed, res.values["k_agg"], res.errors["k_agg"],
                res.values["F_max"], res.errors["F_max"], res.values["Y_agg"],
                float(d["Z_agg"][0]), float(d["Z_agg"][-1]), float(d["delta_wall"][-1]),
                float(np.sum(d["F_top"][beyond] - d["F_bottom"][beyond]) / top)
@@ -147,3 +149,94 @@ def scaling_figure(out, runs, params=None):
         ax.legend(fontsize=7)
     fig.suptitle(f"single-aggregate compression (section 4), {tau_label(runs)}", fontsize=10)
     return plots.finish(fig, out)
+
+
+# the paper's figure of each r_agg's force curves: Fig. 19 (16 r, five
+# runs), Fig. 16a (32 r, five runs), Fig. 15 and 16b (64 r; one run here)
+PAPER_FIGURE = {16: "Fig. 19", 32: "Fig. 16a", 64: "Figs. 15, 16b"}
+
+
+def force_curves_figure(out, runs, params=None):
+    """The force-displacement curves of every run of one r_agg with the
+    section-4 law (k_agg and F_max the means of the runs' fits, and the
+    paper's law scaled to this r_agg), and <Z_agg> against delta_wall
+    below: the paper's Figs. 15, 16 and 19."""
+    import matplotlib.pyplot as plt
+    p = params or model.DEFAULT
+    sizes = {r.r_agg_r for r in runs}
+    if len(sizes) != 1:
+        raise ValueError(f"force_curves_figure: runs of one r_agg, got {sorted(sizes)}")
+    ra = sizes.pop()
+    R = ra * p.r
+    fig, (af, az) = plt.subplots(2, 1, figsize=(6, 6.2), sharex=True)
+    for r in sorted(runs, key=lambda r: r.seed):
+        d = r.curve["delta_wall"] * 1e6
+        af.plot(d, r.curve["F_top"] * 1e6, lw=0.8, label=f"seed {r.seed}")
+        az.plot(d, r.curve["Z_agg"], lw=0.8, label=f"seed {r.seed}")
+    grid = np.linspace(0.0, max(r.delta_end for r in runs), 400)
+    k, _, n = mean_sd(r.k for r in runs)
+    F, _, nF = mean_sd(r.F_max for r in runs)
+    af.plot(grid * 1e6, model.aggregate_force(grid, R, p, k=k, Fmax=F if nF else np.inf) * 1e6,
+            "k--", lw=1.2, label=f"law, mean fit of {n}: k = {k:.3g} N/m, " +
+            (f"F_max = {F * 1e6:.3g} µN ({nF} with a plateau)" if nF else "no plateau"))
+    af.plot(grid * 1e6, model.aggregate_force(grid, R, p) * 1e6, color="0.5", ls=":",
+            label=f"paper's law at {ra} r: k = {model.k_agg(R, p):.3g} N/m, "
+                  f"F_max = {model.F_max(R, p) * 1e6:.3g} µN")
+    af.set_ylabel(r"$F_{\rm top}$ (µN)")
+    af.legend(fontsize=6, loc="upper left")   # empty there: F rises with delta
+    az.set_ylabel(r"$\langle Z_{\rm agg}\rangle$")
+    az.set_xlabel(r"$\delta_{\rm wall}$ (µm)")
+    where = PAPER_FIGURE.get(ra, "no figure of the paper")
+    af.set_title(f"single aggregates, r_agg = {ra} r ({where}), {tau_label(runs)}", fontsize=9)
+    return plots.finish(fig, out)
+
+
+# ---------------------------------------------------------------- commands
+
+def _fit_single(a):
+    p = model.DEFAULT
+    r_agg = a.r_agg * p.r
+    d = readers.read_csv(a.csv, required=("delta_wall", "F_top"))
+    res = fit.fit_aggregate_force(d["delta_wall"], d["F_top"], r_agg)
+    fmax = (f"F_max = {res.values['F_max']:.4g} ± {res.errors['F_max']:.2g} N"
+            if np.isfinite(res.values["F_max"]) else "F_max not reached in the run")
+    print(f"k_agg = {res.values['k_agg']:.4g} ± {res.errors['k_agg']:.2g} N/m, {fmax}, "
+          f"Y_agg = {res.values['Y_agg']:.4g} ± {res.errors['Y_agg']:.2g} Pa "
+          f"(r_agg = {a.r_agg:g} r; paper: k = {model.k_agg(r_agg):.3g} N/m, "
+          f"F_max = {model.F_max(r_agg):.3g} N, Y = 1.0e6 Pa)")
+    if a.cmd == "plot-single":
+        plots.force_displacement(a.out, d["delta_wall"], d["F_top"], d.get("F_bottom"),
+                                 d.get("Z_agg"), res, r_agg,
+                                 title=f"single aggregate, r_agg = {a.r_agg:g} r")
+        print(f"wrote {a.out}")
+
+
+def _section4(a):
+    runs = [summarize(path) for path in a.csv]
+    print(f"{tau_label(runs)} (from the rows)")
+    print(table(runs))
+    print(f"wrote {scaling_figure(a.out, runs)}")
+    if a.curves:
+        os.makedirs(a.curves, exist_ok=True)
+        for ra in sorted({r.r_agg_r for r in runs}):
+            out = os.path.join(a.curves, f"force_curves_r{ra}.png")
+            print(f"wrote {force_curves_figure(out, [r for r in runs if r.r_agg_r == ra])}")
+
+
+def register(sub):
+    for name, what in (("fit-single", "fit the section-4 law to a single-aggregate run"),
+                       ("plot-single", "force-displacement plot with the fit")):
+        s = sub.add_parser(name, help=what)
+        s.add_argument("csv")
+        s.add_argument("--r-agg", type=float, required=True, help="in grain radii")
+        if name == "plot-single":
+            s.add_argument("--out", required=True)
+        s.set_defaults(run=_fit_single)
+    s = sub.add_parser("section4", help="fits of single-aggregate runs named rR-sS (r32-s1.csv): "
+                       "a table per run and per r_agg, the r_agg scaling figure")
+    s.add_argument("csv", nargs="+")
+    s.add_argument("--out", required=True, help="the scaling figure (PNG)")
+    s.add_argument("--curves", default=None, metavar="DIR",
+                   help="also every run's force curve with the law, one figure per r_agg "
+                        "(the paper's Figs. 15, 16, 19): DIR/force_curves_rR.png")
+    s.set_defaults(run=_section4)

@@ -5,13 +5,13 @@ r_agg and seed, the change friction makes, and the force curves of each
 pair in one figure."""
 import numpy as np
 
-from . import plots, section4
+from . import plots, single_aggregate
 
 
 def _matched(first, second, params=None):
-    """{(r_agg, seed): (Run of first, Run of second)} for the keys both lists have."""
-    a = {section4.name_of(p): section4.summarize(p, params) for p in first}
-    b = {section4.name_of(p): section4.summarize(p, params) for p in second}
+    """{(r_agg, seed): (SingleAggregateRun of first, of second)} for the keys both lists have."""
+    a = {single_aggregate.name_of(p): single_aggregate.summarize(p, params) for p in first}
+    b = {single_aggregate.name_of(p): single_aggregate.summarize(p, params) for p in second}
     both = sorted(set(a) & set(b))
     if not both:
         raise ValueError("no two runs of the same r_agg and seed "
@@ -20,7 +20,7 @@ def _matched(first, second, params=None):
 
 
 def pairs(frictionless, frictional, params=None):
-    """[(r_agg, seed, Run without, Run with)] for the (r_agg, seed) both lists have."""
+    """[(r_agg, seed, SingleAggregateRun without, with)] for the (r_agg, seed) both lists have."""
     both = _matched(frictionless, frictional, params)
     for a, b in both.values():
         # the rate moves the curves by several percent: a pair is one tau
@@ -31,7 +31,7 @@ def pairs(frictionless, frictional, params=None):
 
 
 def rate_pairs(slow, fast, params=None):
-    """[(r_agg, seed, Run slow, Run fast)]: the same frictional seed squeezed
+    """[(r_agg, seed, SingleAggregateRun slow, fast)]: the same frictional seed squeezed
     at two rates, the slower first."""
     both = _matched(slow, fast, params)
     for a, b in both.values():
@@ -77,7 +77,7 @@ class Failure:
 
 def first_failure(curve, floor=0.25, drop=0.5):
     """The first brittle failure of a run's curve (its rows as read, as in
-    Run.curve): the first peak of F_top that is at least floor x the run's
+    SingleAggregateRun.curve): the first peak of F_top that is at least floor x the run's
     highest F_top and after which F_top falls below drop x the peak; the
     lowest F_top before it climbs back over that; and the slope of the
     climb, a straight line through the points of the last rise between 20%
@@ -162,7 +162,7 @@ def rate_table(matched, at=1.0e-6):
 
 
 def _mean(values, scale=1.0):
-    m, sd, n = section4.mean_sd(values)
+    m, sd, n = single_aggregate.mean_sd(values)
     if n == 0:
         return "-"
     return f"{m * scale:.3g}" + (f" ± {sd * scale:.2g}" if np.isfinite(sd) else "") + \
@@ -213,7 +213,7 @@ def figure(out, matched):
                 top.plot(d["delta_wall"] * 1e6, d["F_top"] * 1e6, style, color=colour, lw=1,
                          label=f"seed {s}, {label}")
                 bottom.plot(d["delta_wall"] * 1e6, d["Z_agg"], style, color=colour, lw=1)
-        top.set_title(f"r_agg = {ra} r, {section4.tau_label([m[2] for m in matched if m[0] == ra])}",
+        top.set_title(f"r_agg = {ra} r, {single_aggregate.tau_label([m[2] for m in matched if m[0] == ra])}",
                       fontsize=9)
         top.set_ylabel(r"$F_{\rm top}$ (µN)")
         bottom.set_ylabel(r"$\langle Z_{\rm agg}\rangle$")
@@ -221,3 +221,33 @@ def figure(out, matched):
         top.legend(fontsize=6, ncol=2)
     fig.suptitle("single-aggregate compression with and without friction", fontsize=10)
     return plots.finish(fig, out)
+
+
+# ---------------------------------------------------------------- commands
+
+def _friction(a):
+    matched = pairs(a.without, a.with_)
+    print(f"{single_aggregate.tau_label([m[2] for m in matched])} (from the rows)")
+    print(table(matched))
+    print(failure_table(matched))
+    print(f"wrote {figure(a.out, matched)}")
+
+
+def _friction_rate(a):
+    matched = rate_pairs(a.slow, a.fast)
+    print(f"slow: {single_aggregate.tau_label([m[2] for m in matched])} (from the rows)")
+    print(rate_table(matched))
+
+
+def register(sub):
+    s = sub.add_parser("friction", help="runs without and with friction (tangential wada), "
+                       "paired by r_agg and seed: fits, first brittle failure, force curves")
+    s.add_argument("--without", nargs="+", required=True)
+    s.add_argument("--with", dest="with_", nargs="+", required=True)
+    s.add_argument("--out", required=True)
+    s.set_defaults(run=_friction)
+    s = sub.add_parser("friction-rate", help="frictional runs of the same r_agg and seed at "
+                       "two taus: k_agg, first failure and F_top side by side")
+    s.add_argument("--slow", nargs="+", required=True)
+    s.add_argument("--fast", nargs="+", required=True)
+    s.set_defaults(run=_friction_rate)

@@ -5,15 +5,13 @@ squeezed the same way with frictionless and with frictional grains
 against phi_str in one figure, and a table of both at the phi_str of the
 pile report. python3 -m aggjkr pile-compare.
 """
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from . import model, plots  # noqa: E402
-from .pile import Run, first_crossing, mean_pressure, rotation_drop, rows_near  # noqa: E402
-from .readers import FormatError  # noqa: E402
+from ..io.pile_run import PileRun, first_crossing, mean_pressure, rotation_drop, rows_near
+from ..io.readers import FormatError
+from ..physics import model
+from . import plots
 
 PHI_STR_POINTS = (0.3, 0.45, 0.6, 0.8, 1.0, 1.2)
 # the squeezes must agree this well for the runs to be compared (tau from
@@ -29,8 +27,8 @@ def _timestep(run):
 def load(without_dir, with_dir):
     """Both runs, read and checked: the same squeeze (tau and dt), else a
     comparison of friction would also compare rates."""
-    runs = (Run(without_dir, require_all=False), Run(with_dir, require_all=False))
-    for what, get in (("tau", Run.tau), ("timestep", _timestep)):
+    runs = (PileRun(without_dir, require_all=False), PileRun(with_dir, require_all=False))
+    for what, get in (("tau", PileRun.tau), ("timestep", _timestep)):
         a, b = get(runs[0]), get(runs[1])
         if not abs(a - b) <= SAME_SQUEEZE * abs(a):
             raise FormatError(f"the runs were squeezed differently: {what} {a:.4g} s in "
@@ -124,3 +122,20 @@ def figure(out, runs, r_agg, labels=("frictionless", "tangential wada")):
     fig.suptitle(f"pile of r_agg = {r_agg / p.r:.0f} r aggregates, tau = {runs[0].tau():.3g} s: "
                  "without and with friction", fontsize=10)
     return plots.finish(fig, out, dpi=110)
+
+
+def _pile_compare(a):
+    runs = load(a.without, a.with_)
+    r_agg = a.r_agg * model.DEFAULT.r
+    print("\n".join(table(runs, r_agg)))
+    print(f"wrote {figure(a.out, runs, r_agg)}")
+
+
+def register(sub):
+    s = sub.add_parser("pile-compare", help="two pile runs of the same squeeze without and with "
+                       "friction: pressure, <Z_str>, <delta_agg> and V_rot,RMS, and a table")
+    s.add_argument("--without", required=True)
+    s.add_argument("--with", dest="with_", required=True)
+    s.add_argument("--r-agg", type=float, required=True, help="in grain radii")
+    s.add_argument("--out", required=True)
+    s.set_defaults(run=_pile_compare)

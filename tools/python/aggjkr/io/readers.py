@@ -104,15 +104,3 @@ def read_ave_time_vector(path):
     if not out:
         raise FormatError(f"{path}: no data blocks")
     return out
-
-
-def fix_vector(lmp, fix_id, n):
-    """Global vector of a fix (0-based entries 0..n-1) from a lammps instance."""
-    from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
-    return np.array([lmp.extract_fix(fix_id, LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR, k)
-                     for k in range(n)])
-
-
-def compute_vector(lmp, compute_id):
-    from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
-    return np.array(lmp.numpy.extract_compute(compute_id, LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR))
