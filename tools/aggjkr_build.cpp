@@ -6,12 +6,13 @@
 //   aggjkr-build rbd  --n-spheres N --r-agg N [--box 12] [--seed S] --out FILE
 //   aggjkr-build pile --n-agg N|paper --r-agg N [--box 12] [--phi-agg 0.5] [--radius R]
 //                     [--seed S] --out FILE
-//   common: [--density 1000] [--E 7e9] [--nu 0.25] [--gamma 0.1]
+//   common: [--density 1000] [--E E] [--nu NU] [--gamma GAMMA] (AggJKR::ICE by default)
 //
 // Sizes: --r-agg in grain radii, --radius in metres (SI), --box in r_agg.
 // Deterministic: the same arguments give a byte-identical file.
 
 #include "aggjkr_jkr_law.h"
+#include "aggjkr_material.h"
 
 #include <algorithm>
 #include <array>
@@ -77,7 +78,9 @@ constexpr long PAPER_ASPECT = -2;    // --n-agg paper, resolved against --box
 struct Options {
   std::string mode, out;
   double r_agg = 0, radius = 1e-7, phi_agg = 0.5, box = 12, density = 1000;
-  double E = 7e9, nu = 0.25, gamma = 0.1;
+  // the grains' elastic constants and adhesion; the ice of the pair's
+  // potentials/ice.aggjkr unless given (damping plays no part here)
+  AggJKR::Material material = AggJKR::ICE;
   long n_spheres = -1, n_agg = -1;
   uint64_t seed = 1;
 };
@@ -107,9 +110,9 @@ Options parse(int argc, char **argv)
     else if (opt == "--phi-agg" && o.mode != "rbd") o.phi_agg = parse_number(opt, val);
     else if (opt == "--box" && o.mode != "cpe") o.box = parse_number(opt, val);
     else if (opt == "--density") o.density = parse_number(opt, val);
-    else if (opt == "--E") o.E = parse_number(opt, val);
-    else if (opt == "--nu") o.nu = parse_number(opt, val);
-    else if (opt == "--gamma") o.gamma = parse_number(opt, val);
+    else if (opt == "--E") o.material.E = parse_number(opt, val);
+    else if (opt == "--nu") o.material.nu = parse_number(opt, val);
+    else if (opt == "--gamma") o.material.gamma = parse_number(opt, val);
     else if (opt == "--n-spheres" && o.mode == "rbd") o.n_spheres = std::lround(parse_number(opt, val));
     else if (opt == "--n-agg" && o.mode == "pile")
       o.n_agg = std::string(val) == "paper" ? PAPER_ASPECT : std::lround(parse_number(opt, val));
@@ -124,8 +127,9 @@ Options parse(int argc, char **argv)
   if (!(o.r_agg > 0)) throw Failure("--r-agg must be > 0 (aggregate radius in grain radii)");
   if (!(o.radius > 0)) throw Failure("--radius must be > 0 (grain radius in metres)");
   if (!(o.density > 0)) throw Failure("--density must be > 0");
-  if (!(o.E > 0) || !(o.nu > -1 && o.nu < 0.5) || !(o.gamma >= 0))
-    throw Failure("material needs E > 0, -1 < nu < 0.5 and gamma >= 0");
+  // the pair's rules: a material pair aggjkr would refuse is refused here
+  const std::string problem = AggJKR::material_problem(o.material);
+  if (!problem.empty()) throw Failure("material: " + problem);
   if (o.mode != "rbd" && !(o.phi_agg > 0 && o.phi_agg <= FCC_MAX_PHI))
     throw Failure("--phi-agg must lie in (0, 0.7405], the close-packing limit");
   if (o.mode != "cpe" && !(o.box > 4))
@@ -152,7 +156,7 @@ Aggregate make_cpe(const Options &o, Random &rng)
 {
   const double r = o.radius;
   const AggJKR::Contact c = AggJKR::make_contact(
-      AggJKR::reduced_radius(r, r), AggJKR::reduced_modulus(o.E, o.nu, o.E, o.nu), o.gamma, 0.0);
+      AggJKR::reduced_radius(r, r), AggJKR::mix(o.material, o.material).estar, o.material.gamma, 0.0);
   const double d = 2.0 * r - c.delta0;    // equilibrium neighbour distance
   const double h = d / std::sqrt(2.0);    // spacing of the doubled grid
   const double R = o.r_agg * r;
@@ -536,8 +540,9 @@ int main(int argc, char **argv)
         "  aggjkr-build pile --n-agg N|paper --r-agg N [--box 12] [--phi-agg 0.5] [--radius R]\n"
         "                    [--seed S] --out FILE\n"
         "                    (--n-agg paper: 200/144 box^2 aggregates, the paper's aspect)\n"
-        "  common: [--density 1000] [--E 7e9] [--nu 0.25] [--gamma 0.1]\n"
-        "--r-agg in grain radii, --radius in m, --box in r_agg (L_x = L_y = box r_agg).\n");
+        "  common: [--density 1000] [--E %g] [--nu %g] [--gamma %g] (ice)\n"
+        "--r-agg in grain radii, --radius in m, --box in r_agg (L_x = L_y = box r_agg).\n",
+        AggJKR::ICE.E, AggJKR::ICE.nu, AggJKR::ICE.gamma);
     return 0;
   }
   try {

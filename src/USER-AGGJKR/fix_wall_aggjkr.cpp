@@ -52,7 +52,7 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
   squeeze = NONE;
   tau = speed = 0.0;
   own_material = false;
-  mat_E = mat_nu = mat_gamma = mat_damping = mat_roll_crit = 0.0;
+  wall_material = AggJKR::Material{0.0, 0.0, 0.0, 0.0, 0.0};
   tangential_keyword = -1;
   frictional = false;
   advancing = false;
@@ -96,24 +96,23 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Unknown squeeze mode '{}': use exp, velocity or none", mode);
     } else if (key == "material") {
       if (iarg + 5 > narg) error->all(FLERR, "material needs E nu gamma C_D: {}", usage);
-      mat_E = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      mat_nu = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      mat_gamma = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
-      mat_damping = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
-      if (mat_E <= 0.0 || mat_nu <= -1.0 || mat_nu >= 0.5 || mat_gamma <= 0.0 || mat_damping < 0.0)
-        error->all(FLERR,
-                   "fix wall/aggjkr material needs E > 0, -1 < nu < 0.5, gamma > 0 (the JKR "
-                   "law is scaled by the adhesion: gamma = 0 has no pull-off force), C_D >= 0");
+      AggJKR::Material &m = wall_material;
+      m.E = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      m.nu = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      m.gamma = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      m.damping = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
+      const std::string problem = AggJKR::material_problem(m);
+      if (!problem.empty()) error->all(FLERR, "fix wall/aggjkr material: {}", problem);
       own_material = true;
       iarg += 5;
       // optional: the critical rolling displacement, for tangential wada
       if (iarg < narg && utils::is_double(arg[iarg])) {
-        mat_roll_crit = utils::numeric(FLERR, arg[iarg], false, lmp);
-        if (mat_roll_crit <= 0.0)
+        wall_material.roll_crit = utils::numeric(FLERR, arg[iarg], false, lmp);
+        if (wall_material.roll_crit <= 0.0)
           error->all(FLERR,
                      "fix wall/aggjkr material: critical rolling displacement xi_r_crit = {} "
                      "must be > 0 (Wada et al. 2007 use 8e-10 m for ice)",
-                     mat_roll_crit);
+                     wall_material.roll_crit);
         iarg++;
       }
     } else if (key == "tangential") {
@@ -226,7 +225,7 @@ void FixWallAggJKR::init()
     error->all(FLERR,
                "Fix wall/aggjkr tangential wada needs per-atom angular velocity and torque: use "
                "'atom_style sphere'");
-  if (frictional && own_material && mat_roll_crit <= 0.0)
+  if (frictional && own_material && wall_material.roll_crit <= 0.0)
     error->all(FLERR,
                "Fix wall/aggjkr tangential wada needs the critical rolling displacement: give "
                "'material E nu gamma C_D xi_r_crit'");
@@ -254,6 +253,15 @@ void FixWallAggJKR::init()
                    "xi_r_crit of atom type {}: the sixth column of the material file or "
                    "pair_coeff's fifth value",
                    t);
+  }
+  // each type's wall constants, once per run rather than per contact
+  type_wall.assign(atom->ntypes + 1, AggJKR::ContactMaterial{});
+  type_has_wall.assign(atom->ntypes + 1, 0);
+  for (int t = 1; t <= atom->ntypes; t++) {
+    const AggJKR::Material *m = own_material ? &wall_material : pair->type_material(t);
+    if (!m) continue;
+    type_wall[t] = AggJKR::mix(*m, *m);
+    type_has_wall[t] = 1;
   }
 
   // a constant-speed top wall must not pass the bottom one during this run
@@ -359,23 +367,18 @@ double FixWallAggJKR::top_velocity(double t) const
 
 Contact FixWallAggJKR::wall_contact(int itype, double radius) const
 {
-  // a flat wall: R* = r; wall and grain of the same material
-  if (own_material)
-    return AggJKR::make_contact(radius, AggJKR::reduced_modulus(mat_E, mat_nu, mat_E, mat_nu),
-                                mat_gamma, mat_damping);
-  const PairAggJKR::Material *mp = pair->type_material(itype);
   // init() checks the types the group had then; a grain added later (fix
   // deposit, create_atoms) may be of a type that pair aggjkr leaves alone
-  if (!mp)
+  if (!type_has_wall[itype])
     error->one(FLERR,
                "Fix wall/aggjkr: a grain of atom type {} reached a wall, and pair aggjkr has no "
                "material for that type (pair_coeff {} {}, or NULL under pair_style hybrid): "
                "give the fix 'material E nu gamma C_D', set the type's material, or keep such "
                "grains out of the fix group",
                itype, itype, itype);
-  const PairAggJKR::Material &m = *mp;
-  return AggJKR::make_contact(radius, AggJKR::reduced_modulus(m.E, m.nu, m.E, m.nu), m.gamma,
-                              m.damping);
+  // a flat wall: R* = r
+  const AggJKR::ContactMaterial &m = type_wall[itype];
+  return AggJKR::make_contact(radius, m.estar, m.gamma, m.damping);
 }
 
 /* ----------------------------------------------------------------------
@@ -418,19 +421,10 @@ double FixWallAggJKR::wall_force(int i, int wall, double delta, double rate, dou
 AggJKR::Tangential FixWallAggJKR::wall_tangential(int itype, double radius,
                                                   const Contact &c) const
 {
-  double E = mat_E, nu = mat_nu, roll_crit = mat_roll_crit;
-  if (!own_material) {
-    // wall_contact() has stopped the run already if the type has none
-    const PairAggJKR::Material &m = *pair->type_material(itype);
-    E = m.E;
-    nu = m.nu;
-    roll_crit = m.roll_crit;
-  }
   // the wall is an elastic body of the contact's material (as its E*):
   // G* and G_t of two like bodies
-  return AggJKR::make_tangential(c, radius, AggJKR::reduced_shear_modulus(E, nu, E, nu),
-                                 AggJKR::twisting_shear_modulus(E, nu, E, nu), nu,
-                                 roll_crit);
+  const AggJKR::ContactMaterial &m = type_wall[itype];
+  return AggJKR::make_tangential(c, radius, m.gstar, m.gtwist, m.nu, m.roll_crit);
 }
 
 void FixWallAggJKR::wall_springs(int i, int wall, const Contact &c, double delta, double vwall,

@@ -22,9 +22,11 @@ FixStyle(wall/aggjkr,FixWallAggJKR);
 #include "fix.h"
 
 #include "aggjkr_jkr_law.h"
+#include "aggjkr_material.h"
 #include "aggjkr_tangential_law.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -78,7 +80,12 @@ class FixWallAggJKR : public Fix {
   double tau, speed;      // exp time scale; constant speed (positive: down)
   bool own_material;
   bool resume, restored;    // must continue from restart state; that state was read
-  double mat_E, mat_nu, mat_gamma, mat_damping, mat_roll_crit;
+  AggJKR::Material wall_material;    // 'material E nu gamma C_D [xi_r_crit]'
+  // per grain type, set in init(): the constants of its contacts with the
+  // walls (wall and grain both of the wall's material, else of the type's),
+  // and whether the type has a material at all
+  std::vector<AggJKR::ContactMaterial> type_wall;
+  std::vector<char> type_has_wall;
   class PairAggJKR *pair;
   int tangential_keyword;    // -1: as pair aggjkr; else PairAggJKR::TangentialModel
   bool frictional;           // this run: walls with the tangential springs

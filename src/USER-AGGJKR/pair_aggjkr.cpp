@@ -379,25 +379,8 @@ void PairAggJKR::coeff(int narg, char **arg)
 
 void PairAggJKR::set_pair(int i, int j, const Material &m)
 {
-  if (m.E <= 0.0)
-    error->all(FLERR, "pair aggjkr: Young's modulus E = {} must be > 0 (types {} {})", m.E, i, j);
-  if (m.nu <= -1.0 || m.nu >= 0.5)
-    error->all(FLERR, "pair aggjkr: Poisson ratio nu = {} must lie in (-1, 0.5) (types {} {})",
-               m.nu, i, j);
-  if (m.gamma <= 0.0)
-    error->all(FLERR,
-               "pair aggjkr: surface energy gamma = {} must be > 0 (types {} {}): the JKR law "
-               "is scaled by the adhesion, and gamma = 0 has no pull-off force or equilibrium "
-               "contact; for contacts without adhesion use pair_style granular with hertz",
-               m.gamma, i, j);
-  if (m.damping < 0.0)
-    error->all(FLERR, "pair aggjkr: damping coefficient C_D = {} must be >= 0 (types {} {})",
-               m.damping, i, j);
-  if (m.roll_crit < 0.0)
-    error->all(FLERR,
-               "pair aggjkr: critical rolling displacement xi_r_crit = {} must be > 0 (types {} "
-               "{}); Wada et al. 2007 use 8e-10 m for ice",
-               m.roll_crit, i, j);
+  const std::string problem = AggJKR::material_problem(m);
+  if (!problem.empty()) error->all(FLERR, "pair aggjkr: types {} {}: {}", i, j, problem);
   pairmat[i][j] = pairmat[j][i] = m;
   explicit_coeff[i][j] = explicit_coeff[j][i] = 1;
   setflag[i][j] = 1;
@@ -412,30 +395,21 @@ void PairAggJKR::set_pair(int i, int j, const Material &m)
 
 void PairAggJKR::mix_pair(int i, int j)
 {
-  if (explicit_coeff[i][j]) {
-    const Material &m = pairmat[i][j];
-    estar[i][j] = AggJKR::reduced_modulus(m.E, m.nu, m.E, m.nu);
-    gamma_ij[i][j] = m.gamma;
-    damping_ij[i][j] = m.damping;
-    gstar[i][j] = AggJKR::reduced_shear_modulus(m.E, m.nu, m.E, m.nu);
-    gtwist[i][j] = AggJKR::twisting_shear_modulus(m.E, m.nu, m.E, m.nu);
-    nu_ij[i][j] = m.nu;
-    roll_crit_ij[i][j] = m.roll_crit;
-  } else {
-    if (!explicit_coeff[i][i] || !explicit_coeff[j][j])
-      error->all(FLERR,
-                 "pair aggjkr: coefficients for types {} {} are not set and cannot be mixed: "
-                 "set pair_coeff {} {} and {} {}, or {} {} directly",
-                 i, j, i, i, j, j, i, j);
-    const Material &a = pairmat[i][i], &b = pairmat[j][j];
-    estar[i][j] = AggJKR::reduced_modulus(a.E, a.nu, b.E, b.nu);
-    gamma_ij[i][j] = sqrt(a.gamma * b.gamma);
-    damping_ij[i][j] = sqrt(a.damping * b.damping);
-    gstar[i][j] = AggJKR::reduced_shear_modulus(a.E, a.nu, b.E, b.nu);
-    gtwist[i][j] = AggJKR::twisting_shear_modulus(a.E, a.nu, b.E, b.nu);
-    nu_ij[i][j] = 0.5 * (a.nu + b.nu);
-    roll_crit_ij[i][j] = sqrt(a.roll_crit * b.roll_crit);
-  }
+  if (!explicit_coeff[i][j] && (!explicit_coeff[i][i] || !explicit_coeff[j][j]))
+    error->all(FLERR,
+               "pair aggjkr: coefficients for types {} {} are not set and cannot be mixed: "
+               "set pair_coeff {} {} and {} {}, or {} {} directly",
+               i, j, i, i, j, j, i, j);
+  const AggJKR::ContactMaterial m = explicit_coeff[i][j]
+      ? AggJKR::mix(pairmat[i][j], pairmat[i][j])
+      : AggJKR::mix(pairmat[i][i], pairmat[j][j]);
+  estar[i][j] = m.estar;
+  gamma_ij[i][j] = m.gamma;
+  damping_ij[i][j] = m.damping;
+  gstar[i][j] = m.gstar;
+  gtwist[i][j] = m.gtwist;
+  nu_ij[i][j] = m.nu;
+  roll_crit_ij[i][j] = m.roll_crit;
   estar[j][i] = estar[i][j];
   gamma_ij[j][i] = gamma_ij[i][j];
   damping_ij[j][i] = damping_ij[i][j];
@@ -464,17 +438,10 @@ void PairAggJKR::read_material_file(const std::string &file, int nnames, char **
       PotentialFileReader reader(lmp, file, "aggjkr material");
       char *line;
       while ((line = reader.next_line(5))) {
-        ValueTokenizer values(line);
-        const std::string name = values.next_string();
+        std::string name;
         Material m;
-        m.E = values.next_double();
-        m.nu = values.next_double();
-        m.gamma = values.next_double();
-        m.damping = values.next_double();
-        // the optional sixth column: xi_r_crit, for tangential wada
-        m.roll_crit = values.has_next() ? values.next_double() : 0.0;
-        if (values.has_next())
-          throw std::runtime_error(fmt::format("material '{}' has more than 6 columns", name));
+        const std::string problem = AggJKR::parse_material_line(line, name, m);
+        if (!problem.empty()) throw std::runtime_error(problem);
         for (int k = 0; k < nnames; k++)
           if (name == names[k]) {
             mat[k + 1] = m;
@@ -496,7 +463,7 @@ void PairAggJKR::read_material_file(const std::string &file, int nnames, char **
                file, failure);
   }
   MPI_Bcast(found, ntypes + 1, MPI_INT, 0, world);
-  MPI_Bcast(mat, MATERIAL_VALUES * (ntypes + 1), MPI_DOUBLE, 0, world);
+  MPI_Bcast(mat, AggJKR::MATERIAL_VALUES * (ntypes + 1), MPI_DOUBLE, 0, world);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -640,10 +607,15 @@ Contact PairAggJKR::pair_contact(int itype, int jtype, double radi, double radj)
 AggJKR::Tangential PairAggJKR::pair_tangential(int itype, int jtype, double radi,
                                                double radj) const
 {
-  return AggJKR::make_tangential(pair_contact(itype, jtype, radi, radj),
-                                 AggJKR::reduced_radius(radi, radj), gstar[itype][jtype],
-                                 gtwist[itype][jtype],
-                                 nu_ij[itype][jtype], roll_crit_ij[itype][jtype]);
+  return tangential_of(itype, jtype, pair_contact(itype, jtype, radi, radj), radi, radj);
+}
+
+AggJKR::Tangential PairAggJKR::tangential_of(int itype, int jtype, const Contact &c,
+                                             double radi, double radj) const
+{
+  return AggJKR::make_tangential(c, AggJKR::reduced_radius(radi, radj), gstar[itype][jtype],
+                                 gtwist[itype][jtype], nu_ij[itype][jtype],
+                                 roll_crit_ij[itype][jtype]);
 }
 
 /* ----------------------------------------------------------------------
@@ -897,7 +869,7 @@ void PairAggJKR::contact_loop_t(int iifrom, int iito, double **f, double **torqu
           tally.break_energy += share * ebreak * c.Fc * c.delta0;
           if (FRICTION)
             tally.break_energy += share *
-                AggJKR::stored_spring_energy(contact_tangential(itype, jtype, radi, radius[j]),
+                AggJKR::stored_spring_energy(contact_tangential(itype, jtype, c, radi, radius[j]),
                                              springs);
           continue;
         }
@@ -907,6 +879,10 @@ void PairAggJKR::contact_loop_t(int iifrom, int iito, double **f, double **torqu
         b.Fc[k] = c.Fc;
         b.damp_a0[k] = c.damping * c.a0;
         b.energy_scale[k] = c.Fc * c.delta0;
+        if (FRICTION) {    // from the c above: make_contact once per contact
+          b.lever_share[k] = radi / radsum;
+          b.tangential[k] = contact_tangential(itype, jtype, c, radi, radius[j]);
+        }
       }
 
       const int k = b.n++;
@@ -922,11 +898,6 @@ void PairAggJKR::contact_loop_t(int iifrom, int iito, double **f, double **torqu
         b.history[k] = springs;
         memcpy(&b.staged[AggJKR::TANGENTIAL_HISTORY * k], springs,
                AggJKR::TANGENTIAL_HISTORY * sizeof(double));
-        if (!UNIFORM) {
-          const int jtype = type[j];
-          b.lever_share[k] = radi / radsum;
-          b.tangential[k] = contact_tangential(itype, jtype, radi, radius[j]);
-        }
       }
       if (b.n == ContactBatch::SIZE)
         evaluate_batch<UNIFORM, NEWTON, FRICTION>(b, f, torque, eflag, tally, thr);
@@ -1205,7 +1176,7 @@ void PairAggJKR::write_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       fwrite(&explicit_coeff[i][j], sizeof(int), 1, fp);
-      fwrite(&pairmat[i][j], sizeof(double), MATERIAL_VALUES, fp);
+      fwrite(&pairmat[i][j], sizeof(double), AggJKR::MATERIAL_VALUES, fp);
     }
 }
 
@@ -1230,7 +1201,7 @@ void PairAggJKR::read_restart(FILE *fp)
     utils::sfread(FLERR, &restart_tangential, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(&restart_tangential, 1, MPI_INT, 0, world);
   tangential = restart_tangential;
-  const int nvalues = versioned ? MATERIAL_VALUES : 4;
+  const int nvalues = versioned ? AggJKR::MATERIAL_VALUES : 4;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       pairmat[i][j] = Material{0.0, 0.0, 0.0, 0.0, 0.0};
@@ -1245,7 +1216,7 @@ void PairAggJKR::read_restart(FILE *fp)
       }
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       MPI_Bcast(&explicit_coeff[i][j], 1, MPI_INT, 0, world);
-      MPI_Bcast(&pairmat[i][j], MATERIAL_VALUES, MPI_DOUBLE, 0, world);
+      MPI_Bcast(&pairmat[i][j], AggJKR::MATERIAL_VALUES, MPI_DOUBLE, 0, world);
       pairmat[j][i] = pairmat[i][j];
       explicit_coeff[j][i] = explicit_coeff[i][j];
     }

@@ -19,6 +19,7 @@ PairStyle(aggjkr,PairAggJKR);
 #define LMP_PAIR_AGGJKR_H
 
 #include "aggjkr_jkr_law.h"
+#include "aggjkr_material.h"
 #include "aggjkr_tangential_law.h"
 #include "pair.h"
 
@@ -32,12 +33,9 @@ class PairAggJKR : public Pair {
   // entries of the global vector (compute pair ID all pair aggjkr)
   enum { CONTACTS, FORMED, BROKEN, DAMPING_ENERGY, BREAK_ENERGY, SLIP_ENERGY, STIFFENING, NSTATS };
 
-  // one grain material: what pair_coeff I I sets and fix wall/aggjkr reuses;
-  // roll_crit (the critical rolling displacement) is 0 where not given
-  struct Material {
-    double E, nu, gamma, damping, roll_crit;
-  };
-  static constexpr int MATERIAL_VALUES = 5;
+  // one grain material (aggjkr_material.h): what pair_coeff I I sets and
+  // fix wall/aggjkr reuses
+  using Material = AggJKR::Material;
   // contact model in the tangential plane
   enum TangentialModel { TANGENTIAL_NONE = 0, TANGENTIAL_WADA = 1 };
 
@@ -169,13 +167,15 @@ class PairAggJKR : public Pair {
   void read_material_file(const std::string &, int, char **, Material *, int *);
   AggJKR::Contact pair_contact(int, int, double, double) const;
   AggJKR::Tangential pair_tangential(int, int, double, double) const;
-  // the springs' constants of a contact: the stored ones where the types'
-  // radii are fixed, else derived for these radii
-  AggJKR::Tangential contact_tangential(int itype, int jtype, double radi, double radj) const
+  // the springs' constants of a contact whose normal constants are c: the
+  // stored ones where the types' radii are fixed, else derived from c
+  AggJKR::Tangential contact_tangential(int itype, int jtype, const AggJKR::Contact &c,
+                                        double radi, double radj) const
   {
     return fixed_flag[itype][jtype] ? fixed_tangential[itype][jtype]
-                                    : pair_tangential(itype, jtype, radi, radj);
+                                    : tangential_of(itype, jtype, c, radi, radj);
   }
+  AggJKR::Tangential tangential_of(int, int, const AggJKR::Contact &, double, double) const;
   void check_friction_setup();
   void check_timestep();
   void check_threads_and_cores();

@@ -41,7 +41,8 @@ def test_zero_surface_energy_is_refused():
 def test_zero_surface_energy_of_wall_material_is_refused():
     raises(TWO_GRAINS.replace("boundary p p p", "boundary p p f") +
            "pair_style aggjkr\npair_coeff * * {}\n".format(f"{ICE_FILE} ice") +
-           "fix w all wall/aggjkr zlo -5e-7 zhi 5e-7 material 7e9 0.25 0 0.7\n", "gamma > 0")
+           "fix w all wall/aggjkr zlo -5e-7 zhi 5e-7 material 7e9 0.25 0 0.7\n",
+           "fix wall/aggjkr material: surface energy gamma = 0 must be > 0")
 
 
 def test_grain_of_radius_zero_is_refused():
@@ -54,7 +55,7 @@ def test_malformed_material_file_is_a_lammps_error(tmp_path):
     bad.write_text("# UNITS: si\nice 7e9 0.25 zero 0.7168\n")
     msg = raises(TWO_GRAINS + f"pair_style aggjkr\npair_coeff * * {bad} ice\n",
                  "cannot read material file")
-    assert "name E nu gamma C_D" in msg
+    assert "name E nu gamma C_D" in msg and "'zero' is not a number" in msg
 
 
 # ---------------------------------------------------------------- time

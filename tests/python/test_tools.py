@@ -11,6 +11,7 @@ from scipy.spatial import cKDTree
 
 from aggjkr.physics import jkr
 from aggjkr.io.datafile import DataFile
+from conftest import ROOT
 
 BUILD = os.path.join(os.environ["AGGJKR_BIN"], "aggjkr-build")
 r = 1e-7
@@ -239,6 +240,9 @@ def test_pile_reads_into_lammps(pile):
     (["pile", "--n-agg", "0", "--r-agg", "16"], "--n-agg must be >= 1"),
     (["cpe", "--r-agg", "16", "--colour", "blue"], "unknown option"),
     (["cube", "--r-agg", "16"], "unknown mode"),
+    # the pair's rules (aggjkr_material.h): no material the pair would refuse
+    (["cpe", "--r-agg", "16", "--gamma", "0"], "surface energy gamma = 0 must be > 0"),
+    (["cpe", "--r-agg", "16", "--nu", "0.5"], "Poisson ratio nu = 0.5 must lie in (-1, 0.5)"),
 ])
 def test_bad_input(tmp_path, args, needle):
     out = tmp_path / "bad.data"
@@ -252,3 +256,21 @@ def test_unwritable_output(tmp_path):
     res = subprocess.run([BUILD, "cpe", "--r-agg", "12", "--out", "/nonexistent/dir/x.data"],
                          capture_output=True, text=True)
     assert res.returncode != 0 and "cannot write" in res.stderr
+
+
+def test_ice_is_one_material_everywhere():
+    """The paper's ice (E = 7 GPa, nu = 0.25, gamma = 0.1 J/m^2, C_D = 0.7168
+    kg/m/s, xi_r_crit = 8 A) is the same in potentials/ice.aggjkr, in the
+    C++ AggJKR::ICE (the builder's defaults, as its --help prints them) and in
+    the Python package's jkr.ICE and model.DEFAULT."""
+    from aggjkr.physics import model
+    paper = dict(E=7.0e9, nu=0.25, gamma=0.1, damping=0.7168, roll_crit=8.0e-10)
+    line = next(l.split() for l in open(os.path.join(ROOT, "potentials", "ice.aggjkr"))
+                if l.split() and l.split()[0] == "ice")
+    assert [float(v) for v in line[1:]] == list(paper.values())
+    assert {k: jkr.ICE[k] for k in paper} == paper
+    assert (model.DEFAULT.E, model.DEFAULT.nu, model.DEFAULT.gamma) == (7.0e9, 0.25, 0.1)
+    text = subprocess.run([BUILD, "--help"], capture_output=True, text=True).stdout
+    import re
+    m = re.search(r"\[--E (\S+)\] \[--nu (\S+)\] \[--gamma (\S+)\] \(ice\)", text)
+    assert m and [float(v) for v in m.groups()] == [7.0e9, 0.25, 0.1], text

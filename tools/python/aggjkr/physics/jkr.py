@@ -101,5 +101,8 @@ def stiffness_ratio(x):
     return (12.0 * x * x - 6.0 * np.sqrt(x)) / (6.0 * x - 1.0 / np.sqrt(x))
 
 
-# ice, as in potentials/ice.aggjkr (Arakawa et al.)
-ICE = dict(E=7.0e9, nu=0.25, gamma=0.1, damping=0.7168, density=1000.0, radius=1.0e-7)
+# the paper's ice: the Python side of AggJKR::ICE (aggjkr_material.h) and of
+# potentials/ice.aggjkr, which tests/python/test_tools.py checks against both;
+# density and radius are the grains' (set in data files, not in the material)
+ICE = dict(E=7.0e9, nu=0.25, gamma=0.1, damping=0.7168, roll_crit=8.0e-10, density=1000.0,
+           radius=1.0e-7)

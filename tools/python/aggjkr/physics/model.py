@@ -16,11 +16,11 @@ from . import jkr
 
 @dataclass(frozen=True)
 class Params:
-    r: float = 1.0e-7              # grain radius (m)
-    E: float = 7.0e9               # grain Young's modulus (Pa)
-    nu: float = 0.25               # grain Poisson ratio
-    gamma: float = 0.1             # grain surface energy (J/m^2)
-    rho: float = 1000.0            # grain density (kg/m^3)
+    r: float = jkr.ICE["radius"]       # grain radius (m)
+    E: float = jkr.ICE["E"]            # grain Young's modulus (Pa)
+    nu: float = jkr.ICE["nu"]          # grain Poisson ratio
+    gamma: float = jkr.ICE["gamma"]    # grain surface energy (J/m^2)
+    rho: float = jkr.ICE["density"]    # grain density (kg/m^3)
     phi_agg: float = 0.5           # packing fraction of the aggregates
     # single aggregate (section 4)
     k32: float = 5.0               # N/m at r_agg = 32 r, k_agg ∝ r_agg
