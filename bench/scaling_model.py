@@ -78,9 +78,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--cost", type=float, default=1.0e-7,
-                    help="core-seconds per atom-step on one core (measured: bench/README.md)")
+                    help="core-seconds per atom-step on one core (measured: doc/performance.md)")
     ap.add_argument("--thread-efficiency", type=float, default=1.0,
-                    help="speed-up of T threads over 1, divided by T (measured: bench/README.md)")
+                    help="speed-up of T threads over 1, divided by T (measured: doc/performance.md)")
     a = ap.parse_args()
     print(f"ghost cutoff {R_CUT:.4g} m; {BYTES_PER_GHOST} bytes per ghost and step; "
           f"cost {a.cost:.3g} core-s per atom-step, thread efficiency {a.thread_efficiency:g}")

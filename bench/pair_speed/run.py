@@ -4,7 +4,7 @@ damping, no tangential force) on the same deck: one CPE ice aggregate of
 r_agg = 32 r (16384 grains; --r-agg 16: 2048), 1 MPI rank, 1 OpenMP thread.
 
     /usr/bin/python3 bench/pair_speed/run.py [--lmp build/bin/lmp] [--steps 2000] [--reps 3]
-        [--r-agg 32] [--sort-off] [--perf] [--friction] [--plugin aggjkrplugin.so]
+        [--r-agg 32] [--sort-off] [--perf] [--friction] [--plugin aggjkrplugin.so] [--temp 3e5]
 
 The two styles run in turn, --reps times each; the medians are reported:
 time per atom-step, the ratio, time per contact, and memory per grain
@@ -18,9 +18,11 @@ vectorised contact law; pass 3: the force scatter) and the rest.
 frictionless run integrates), pair aggjkr tangential wada and pair granular
 with jkr, mindlin sliding, sds rolling and marshall twisting (both with fix
 nve/sphere; in.pair_speed).
+--temp sets the grains' temperature (K, LAMMPS's SI): 3e7 is the hot deck,
+whose neighbour list is rebuilt every few tens of steps.
 --plugin loads an aggjkrplugin.so into lmp first, so that its pair aggjkr
 replaces the compiled-in one: the package built with other compiler flags
-(e.g. -march=native, see bench/README.md) without rebuilding LAMMPS.
+(e.g. -march=native, see doc/performance.md) without rebuilding LAMMPS.
 """
 import argparse
 import os
@@ -46,8 +48,12 @@ PARTS = (("pass 1 (state, geometry)", ("contact_loop",)),
 PLUGIN = None  # --plugin
 
 
+TEMP = "3e5"  # --temp
+
+
 def command(lmp, style, data, steps, tangential, sort, friction="no"):
     return [lmp, "-nocite", "-log", "none", "-in", os.path.join(HERE, "in.pair_speed"),
+            "-var", "temp", TEMP,
             "-var", "style", style, "-var", "data", data, "-var", "steps", str(steps),
             "-var", "tangential", tangential, "-var", "sort", str(sort),
             "-var", "friction", friction, "-var", "potentials", os.path.join(ROOT, "potentials")] \
@@ -66,10 +72,12 @@ def run(lmp, style, data, steps, tangential, workdir, sort=1000, friction="no"):
                      res.stdout)
     mem = re.search(r"Per MPI rank memory allocation \(min/avg/max\) = ([0-9.]+)", res.stdout)
     pair = re.search(r"^Pair\s+\|\s+([0-9.eE+-]+)", res.stdout, re.M)
+    builds = re.search(r"Neighbor list builds = (\d+)", res.stdout)
     seconds, nsteps, natoms = float(loop.group(1)), int(loop.group(2)), int(loop.group(3))
     out = dict(us=seconds / (nsteps * natoms) * 1e6,
                pair_us=float(pair.group(1)) / (nsteps * natoms) * 1e6, pair_s=float(pair.group(1)),
                natoms=natoms, nsteps=nsteps, lammps_mb=float(mem.group(1)),
+               builds=int(builds.group(1)),
                rss_kb=max(peak_kb, before))
     if style == "aggjkr":
         # contacts: the last column of the thermo rows, averaged
@@ -130,10 +138,14 @@ def main():
     ap.add_argument("--sort-off", action="store_true")
     ap.add_argument("--perf", action="store_true")
     ap.add_argument("--friction", action="store_true")
+    ap.add_argument("--temp", default="3e5",
+                    help="grain temperature in K (3e7: the hot deck, a rebuild every ~45 steps)")
     ap.add_argument("--plugin", default=None,
                     help="an aggjkrplugin.so to load into lmp (its styles replace the built-in)")
     args = ap.parse_args()
     args.lmp = os.path.abspath(args.lmp)
+    global TEMP
+    TEMP = args.temp
     if args.plugin:
         global PLUGIN
         PLUGIN = os.path.abspath(args.plugin)
@@ -155,8 +167,9 @@ def main():
             perf_breakdown(args.lmp, data, args.steps, tangential, tmp)
     g, a = res[("granular", 1000, "no")], res[("aggjkr", 1000, "no")]
     n = a["natoms"]
-    print(f"LAMMPS {version}; {n} grains, {args.steps} steps, 1 rank, 1 thread, "
-          f"medians of {args.reps} interleaved runs"
+    print(f"LAMMPS {version}; {n} grains at {TEMP} K, {args.steps} steps, 1 rank, 1 thread, "
+          f"medians of {args.reps} interleaved runs; neighbour list rebuilt "
+          f"{a['builds']:.0f} times (aggjkr), {g['builds']:.0f} (granular)"
           + (f"; pair aggjkr from {PLUGIN}" if PLUGIN else ""))
     print(f"{'style':18s} {'us/atom-step':>13s} {'pair us/atom-step':>18s} "
           f"{'LAMMPS MB':>10s} {'bytes/grain':>12s} {'peak RSS MB':>12s}")

@@ -19,8 +19,7 @@
    distance, compression, the closed-form contact radius, elastic and
    damping force -- in one loop without branches that the compiler
    vectorises; also built for AVX2 and AVX-512 and picked at run time where
-   the CPU has them (measured in bench/README.md: AVX-512 halves this
-   pass). Inputs and outputs are the batch's arrays. With UNIFORM (all
+   the CPU has them (doc/performance.md). Inputs and outputs are the batch's arrays. With UNIFORM (all
    contacts alike) radsum, delta0_inv, Fc and damp_a0 hold one value. */
 #if defined(__GNUC__)
 #define AGGJKR_ALWAYS_INLINE inline __attribute__((always_inline))
@@ -86,8 +85,8 @@ AGGJKR_SIMD_CLONES static void contact_forces_uniform(AGGJKR_CONTACT_FORCES_ARGS
    by contact (staged: copied whole, a few vector moves per contact), and
    the layout of the vectorised loop, value by value (stride entries per
    value). GCC turns these loops into in-register transposes of eight
-   contacts at a time, where 64 scalar loads and stores in the passes over
-   contacts cost 7% of the frictional step (bench/README.md). */
+   contacts at a time instead of 64 scalar loads and stores
+   (doc/performance.md). */
 static_assert(AggJKR::TANGENTIAL_HISTORY == 8, "the springs' transposes move 8 values");
 static AGGJKR_ALWAYS_INLINE void springs_by_value(int n, int stride,
                                                   const double *__restrict staged,

@@ -40,11 +40,10 @@ void PairAggJKROMP::compute(int eflag, int vflag)
   const int inum = list->inum;
   if ((int) thread_batch.size() < nthreads) thread_batch.resize(nthreads);
   thread_tally.assign(nthreads, Tally());
-  // the work is per neighbour, and grains inside a pile have more of them
-  // than grains at its surface: thread ranges of equal neighbour counts,
-  // set again whenever the list is rebuilt (on the pile deck the two
-  // threads' pair times were 25% apart with equal atom counts, 20% with
-  // this: bench/README.md)
+  // not ThrOMP's loop_setup_thr (equal atom counts): the work is per
+  // neighbour, and grains inside a pile have more neighbours than those at
+  // its surface, so ranges of equal neighbour counts, set at each rebuild
+  // (measured gain on the pile deck: doc/performance.md, pile_scaling)
   if (neighbor->ago == 0 || (int) thread_start.size() != nthreads + 1 ||
       thread_start[nthreads] != inum)
     split_by_neighbors(inum, nthreads);
