@@ -7,6 +7,10 @@
 
 #include "fix_wall_aggjkr.h"
 
+#include "aggjkr_jkr_law.h"
+#include "aggjkr_material.h"
+#include "aggjkr_tangential_law.h"
+
 #include "aggjkr_compat.h"
 #include "aggjkr_restart.h"
 
@@ -51,8 +55,6 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
   bool have_lo = false, have_hi = false;
   squeeze = NONE;
   tau = speed = 0.0;
-  own_material = false;
-  wall_material = AggJKR::Material{0.0, 0.0, 0.0, 0.0, 0.0};
   tangential_keyword = -1;
   frictional = false;
   advancing = false;
@@ -96,23 +98,23 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Unknown squeeze mode '{}': use exp, velocity or none", mode);
     } else if (key == "material") {
       if (iarg + 5 > narg) error->all(FLERR, "material needs E nu gamma C_D: {}", usage);
-      AggJKR::Material &m = wall_material;
+      AggJKR::Material m{0.0, 0.0, 0.0, 0.0, 0.0};
       m.E = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       m.nu = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
       m.gamma = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
       m.damping = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
       const std::string problem = AggJKR::material_problem(m);
       if (!problem.empty()) error->all(FLERR, "fix wall/aggjkr material: {}", problem);
-      own_material = true;
+      wall_material.assign(1, m);
       iarg += 5;
       // optional: the critical rolling displacement, for tangential wada
       if (iarg < narg && utils::is_double(arg[iarg])) {
-        wall_material.roll_crit = utils::numeric(FLERR, arg[iarg], false, lmp);
-        if (wall_material.roll_crit <= 0.0)
+        wall_material[0].roll_crit = utils::numeric(FLERR, arg[iarg], false, lmp);
+        if (wall_material[0].roll_crit <= 0.0)
           error->all(FLERR,
                      "fix wall/aggjkr material: critical rolling displacement xi_r_crit = {} "
                      "must be > 0 (Wada et al. 2007 use 8e-10 m for ice)",
-                     wall_material.roll_crit);
+                     wall_material[0].roll_crit);
         iarg++;
       }
     } else if (key == "tangential") {
@@ -225,11 +227,11 @@ void FixWallAggJKR::init()
     error->all(FLERR,
                "Fix wall/aggjkr tangential wada needs per-atom angular velocity and torque: use "
                "'atom_style sphere'");
-  if (frictional && own_material && wall_material.roll_crit <= 0.0)
+  if (frictional && own_material() && wall_material[0].roll_crit <= 0.0)
     error->all(FLERR,
                "Fix wall/aggjkr tangential wada needs the critical rolling displacement: give "
                "'material E nu gamma C_D xi_r_crit'");
-  if (!own_material) {
+  if (!own_material()) {
     if (!pair)
       error->all(FLERR,
                  "Fix wall/aggjkr takes the grain material from pair_style aggjkr; define that "
@@ -258,7 +260,7 @@ void FixWallAggJKR::init()
   type_wall.assign(atom->ntypes + 1, AggJKR::ContactMaterial{});
   type_has_wall.assign(atom->ntypes + 1, 0);
   for (int t = 1; t <= atom->ntypes; t++) {
-    const AggJKR::Material *m = own_material ? &wall_material : pair->type_material(t);
+    const AggJKR::Material *m = own_material() ? &wall_material[0] : pair->type_material(t);
     if (!m) continue;
     type_wall[t] = AggJKR::mix(*m, *m);
     type_has_wall[t] = 1;

@@ -21,12 +21,18 @@ FixStyle(wall/aggjkr,FixWallAggJKR);
 
 #include "fix.h"
 
-#include "aggjkr_jkr_law.h"
-#include "aggjkr_material.h"
-#include "aggjkr_tangential_law.h"
 
 #include <string>
 #include <vector>
+
+// the laws' types (aggjkr_jkr_law.h, aggjkr_tangential_law.h,
+// aggjkr_material.h), which only the package's .cpp files need in full
+namespace AggJKR {
+struct Contact;
+struct ContactMaterial;
+struct Material;
+struct Tangential;
+}    // namespace AggJKR
 
 namespace LAMMPS_NS {
 
@@ -78,9 +84,11 @@ class FixWallAggJKR : public Fix {
   double zlo, zhi0;       // bottom wall; top wall at creation
   Squeeze squeeze;
   double tau, speed;      // exp time scale; constant speed (positive: down)
-  bool own_material;
   bool resume, restored;    // must continue from restart state; that state was read
-  AggJKR::Material wall_material;    // 'material E nu gamma C_D [xi_r_crit]'
+  // the 'material E nu gamma C_D [xi_r_crit]' keyword's (one entry), or
+  // none: each grain type's own from pair aggjkr
+  std::vector<AggJKR::Material> wall_material;
+  bool own_material() const { return !wall_material.empty(); }
   // per grain type, set in init(): the constants of its contacts with the
   // walls (wall and grain both of the wall's material, else of the type's),
   // and whether the type has a material at all

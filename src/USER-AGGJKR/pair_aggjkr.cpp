@@ -10,6 +10,11 @@
 
 #include "pair_aggjkr.h"
 
+#include "aggjkr_contact_batch.h"
+#include "aggjkr_jkr_law.h"
+#include "aggjkr_material.h"
+#include "aggjkr_tangential_law.h"
+
 #include "aggjkr_compat.h"
 #include "aggjkr_kernels.h"
 #include "atom.h"
@@ -64,6 +69,15 @@ static constexpr int RESTART_FORMAT = -2;
 static constexpr double BIG = 1.0e300;
 // the timestep warning: fewer steps than this per equilibrium contact period
 static constexpr double STEPS_PER_PERIOD = 50.0;
+
+// the springs' constants of a contact whose normal constants are c: the
+// stored ones where the types' radii are fixed, else derived from c
+inline AggJKR::Tangential PairAggJKR::contact_tangential(int itype, int jtype, const Contact &c,
+                                                         double radi, double radj) const
+{
+  return fixed_flag[itype][jtype] ? fixed_tangential[itype][jtype]
+                                  : tangential_of(itype, jtype, c, radi, radj);
+}
 
 /* ---------------------------------------------------------------------- */
 

@@ -18,13 +18,19 @@ PairStyle(aggjkr,PairAggJKR);
 #ifndef LMP_PAIR_AGGJKR_H
 #define LMP_PAIR_AGGJKR_H
 
-#include "aggjkr_jkr_law.h"
-#include "aggjkr_material.h"
-#include "aggjkr_tangential_law.h"
 #include "pair.h"
 
 #include <string>
 #include <vector>
+
+// the laws' types (aggjkr_jkr_law.h, aggjkr_tangential_law.h,
+// aggjkr_material.h), which only the package's .cpp files need in full
+namespace AggJKR {
+struct Contact;
+struct ContactForce;
+struct Material;
+struct Tangential;
+}    // namespace AggJKR
 
 namespace LAMMPS_NS {
 
@@ -89,30 +95,8 @@ class PairAggJKR : public Pair {
   int restart_tangential;    // the model a restart file's contacts carry, -1: none read
   int history_values;        // values per contact in fix NEIGH_HISTORY
 
-  // contacts gathered for one vectorised evaluation of their radii
-  // one per thread in the /omp style, side by side in a vector: the pads
-  // keep one thread's writes (n, the results) off the cache lines of the
-  // next thread's batch
-  struct ContactBatch {
-    static constexpr int SIZE = 64;
-    char pad_front[64];
-    int n;
-    int i[SIZE], j[SIZE];
-    double dx[SIZE], dy[SIZE], dz[SIZE], rsq[SIZE], radsum[SIZE], vdot[SIZE], share[SIZE];
-    double delta0_inv[SIZE], Fc[SIZE], damp_a0[SIZE], energy_scale[SIZE];
-    double xr[SIZE], fpair[SIZE], power[SIZE];    // results of the vectorised pass
-    // friction only: where each contact's springs live, and for the
-    // vectorised pass their values, the share of r that is i's lever, the
-    // constants (without UNIFORM) and the results (TangentialOut slots per
-    // contact)
-    double *history[SIZE];
-    double staged[AggJKR::TANGENTIAL_HISTORY * SIZE];    // as in fix NEIGH_HISTORY
-    double hist[AggJKR::TANGENTIAL_HISTORY * SIZE];      // value by value
-    double lever_share[SIZE];
-    AggJKR::Tangential tangential[SIZE];
-    double tangential_out[AggJKR::TANGENTIAL_OUT * SIZE];
-    char pad_back[64];
-  };
+  // contacts gathered for one vectorised evaluation (aggjkr_contact_batch.h)
+  struct ContactBatch;
   struct Tally {
     double contacts = 0.0, formed = 0.0, broken = 0.0, power = 0.0, break_energy = 0.0;
     double slip_energy = 0.0, stiffening = 0.0;
@@ -167,14 +151,9 @@ class PairAggJKR : public Pair {
   void read_material_file(const std::string &, int, char **, Material *, int *);
   AggJKR::Contact pair_contact(int, int, double, double) const;
   AggJKR::Tangential pair_tangential(int, int, double, double) const;
-  // the springs' constants of a contact whose normal constants are c: the
-  // stored ones where the types' radii are fixed, else derived from c
-  AggJKR::Tangential contact_tangential(int itype, int jtype, const AggJKR::Contact &c,
-                                        double radi, double radj) const
-  {
-    return fixed_flag[itype][jtype] ? fixed_tangential[itype][jtype]
-                                    : tangential_of(itype, jtype, c, radi, radj);
-  }
+  // the springs' constants of a contact whose normal constants are c
+  inline AggJKR::Tangential contact_tangential(int itype, int jtype, const AggJKR::Contact &c,
+                                               double radi, double radj) const;
   AggJKR::Tangential tangential_of(int, int, const AggJKR::Contact &, double, double) const;
   void check_friction_setup();
   void check_timestep();

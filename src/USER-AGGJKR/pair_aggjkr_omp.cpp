@@ -7,6 +7,8 @@
 
 #include "pair_aggjkr_omp.h"
 
+#include "aggjkr_contact_batch.h"
+
 #ifdef AGGJKR_HAVE_OPENMP_PACKAGE
 
 #include "atom.h"
@@ -27,6 +29,8 @@ PairAggJKROMP::PairAggJKROMP(LAMMPS *lmp) : PairAggJKR(lmp), ThrOMP(lmp, THR_PAI
   suffix_flag |= Suffix::OMP;
   respa_enable = 0;
 }
+
+PairAggJKROMP::~PairAggJKROMP() = default;
 
 /* ---------------------------------------------------------------------- */
 

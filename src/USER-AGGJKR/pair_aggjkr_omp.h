@@ -33,6 +33,7 @@ namespace LAMMPS_NS {
 class PairAggJKROMP : public PairAggJKR, public ThrOMP {
  public:
   PairAggJKROMP(class LAMMPS *);
+  ~PairAggJKROMP() override;    // in the .cpp, where ContactBatch is complete
   void compute(int, int) override;
   double memory_usage() override;
 
