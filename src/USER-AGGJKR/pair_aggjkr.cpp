@@ -5,8 +5,10 @@
    pair_style aggjkr: JKR grains with contact hysteresis and damping,
    after Arakawa, Furuichi & Nishiura (hierarchical granular piles);
    optionally the sliding, rolling and twisting springs of Wada et al.
+   This file: the style's set-up, its checks and the force loop; the
+   coefficients (pair_coeff, mixing, restart and data files) are
+   pair_aggjkr_coeff.cpp.
 ------------------------------------------------------------------------- */
-
 
 #include "pair_aggjkr.h"
 
@@ -28,7 +30,6 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "potential_file_reader.h"
 #include "update.h"
 #include "utils.h"
 
@@ -62,10 +63,6 @@ static const char STATS_ID[] = "AGGJKR_STATS";
 // friction none is needed, but 29Sep2021 fails with zero ("Neighbor
 // history overflow"); with friction the tangential springs
 static constexpr int HISTORY_VALUES = 1;
-// pair restart data: a negative first int is the format (older files begin
-// with setflag[1][1], 0 or 1); format 2 adds the tangential model and
-// roll_crit
-static constexpr int RESTART_FORMAT = -2;
 static constexpr double BIG = 1.0e300;
 // the timestep warning: fewer steps than this per equilibrium contact period
 static constexpr double STEPS_PER_PERIOD = 50.0;
@@ -292,192 +289,6 @@ void PairAggJKR::check_threads_and_cores()
                "Pair aggjkr (check_cores yes): {} ranks x {} OpenMP threads on node {} need {} "
                "cores, but it has {}; use fewer ranks per node or fewer threads",
                ranks_here, nthreads, name, ranks_here * nthreads, online);
-}
-
-/* ----------------------------------------------------------------------
-   pair_coeff I J E nu gamma C_D
-   pair_coeff * * FILE mat1 mat2 ... (one material name per atom type)
-------------------------------------------------------------------------- */
-
-void PairAggJKR::coeff(int narg, char **arg)
-{
-  if (!allocated) allocate();
-  const int ntypes = atom->ntypes;
-
-  if ((narg == 6 || narg == 7) && utils::is_double(arg[2])) {
-    int ilo, ihi, jlo, jhi;
-    utils::bounds(FLERR, arg[0], 1, ntypes, ilo, ihi, error);
-    utils::bounds(FLERR, arg[1], 1, ntypes, jlo, jhi, error);
-    Material m;
-    m.E = utils::numeric(FLERR, arg[2], false, lmp);
-    m.nu = utils::numeric(FLERR, arg[3], false, lmp);
-    m.gamma = utils::numeric(FLERR, arg[4], false, lmp);
-    m.damping = utils::numeric(FLERR, arg[5], false, lmp);
-    m.roll_crit = narg == 7 ? utils::numeric(FLERR, arg[6], false, lmp) : 0.0;
-    if (narg == 7 && m.roll_crit <= 0.0)
-      error->all(FLERR,
-                 "pair aggjkr: critical rolling displacement xi_r_crit = {} must be > 0 (types "
-                 "{} {}); Wada et al. 2007 use 8e-10 m for ice",
-                 m.roll_crit, arg[0], arg[1]);
-    int count = 0;
-    for (int i = ilo; i <= ihi; i++)
-      for (int j = MAX(jlo, i); j <= jhi; j++) {
-        set_pair(i, j, m);
-        count++;
-      }
-    if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients: no type pair matched");
-    return;
-  }
-
-  // I J mix: unlike types mix from their own materials (what write_data's
-  // 'pair ij' writes for pairs that were not set explicitly)
-  if (narg == 3 && strcmp(arg[2], "mix") == 0) {
-    int ilo, ihi, jlo, jhi;
-    utils::bounds(FLERR, arg[0], 1, ntypes, ilo, ihi, error);
-    utils::bounds(FLERR, arg[1], 1, ntypes, jlo, jhi, error);
-    int count = 0;
-    for (int i = ilo; i <= ihi; i++)
-      for (int j = MAX(jlo, i + 1); j <= jhi; j++) {
-        explicit_coeff[i][j] = explicit_coeff[j][i] = 0;
-        setflag[i][j] = 1;
-        count++;
-      }
-    if (count == 0)
-      error->all(FLERR, "pair_coeff {} {} mix: no pair of unlike types matched (a type mixes "
-                 "only with another type)", arg[0], arg[1]);
-    return;
-  }
-
-  if (narg >= 3 && !utils::is_double(arg[2])) {
-    if (narg != 3 + ntypes)
-      error->all(FLERR,
-                 "pair_coeff * * FILE needs one material name per atom type: expected {} "
-                 "names, got {}",
-                 ntypes, narg - 3);
-    if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
-      error->all(FLERR, "pair_coeff with a material file must use '* *', not '{} {}'", arg[0],
-                 arg[1]);
-    Material *mat = new Material[ntypes + 1];
-    int *found = new int[ntypes + 1];
-    read_material_file(arg[2], narg - 3, &arg[3], mat, found);
-    // NULL: a type of another pair_style hybrid sub-style
-    std::vector<bool> mapped(ntypes + 1, true);
-    for (int i = 1; i <= ntypes; i++) mapped[i] = strcmp(arg[2 + i], "NULL") != 0;
-    for (int i = 1; i <= ntypes; i++) {
-      if (mapped[i] && !found[i])
-        error->all(FLERR, "Material '{}' for atom type {} not found in file {}; check the name "
-                   "or add a line 'name E nu gamma C_D [xi_r_crit]' to the file", arg[2 + i], i,
-                   arg[2]);
-    }
-    for (int i = 1; i <= ntypes; i++)
-      if (mapped[i]) set_pair(i, i, mat[i]);
-    // unlike types mix from their materials unless set explicitly later
-    for (int i = 1; i <= ntypes; i++)
-      for (int j = i + 1; j <= ntypes; j++) {
-        if (!mapped[i] || !mapped[j]) continue;
-        explicit_coeff[i][j] = 0;
-        setflag[i][j] = 1;
-      }
-    delete[] mat;
-    delete[] found;
-    return;
-  }
-
-  error->all(FLERR,
-             "Incorrect args for pair coefficients: use 'pair_coeff I J E nu gamma C_D "
-             "[xi_r_crit]' or 'pair_coeff * * FILE material1 ... materialN' (one name per atom "
-             "type)");
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairAggJKR::set_pair(int i, int j, const Material &m)
-{
-  const std::string problem = AggJKR::material_problem(m);
-  if (!problem.empty()) error->all(FLERR, "pair aggjkr: types {} {}: {}", i, j, problem);
-  pairmat[i][j] = pairmat[j][i] = m;
-  explicit_coeff[i][j] = explicit_coeff[j][i] = 1;
-  setflag[i][j] = 1;
-}
-
-/* ----------------------------------------------------------------------
-   a contact of types i and j: explicit coefficients describe both bodies
-   as that material; otherwise each type's own material (pair_coeff I I)
-   with 1/E* and 1/G* summed, geometric means for gamma, C_D and
-   xi_r_crit, and the mean nu in the sliding limit
-------------------------------------------------------------------------- */
-
-void PairAggJKR::mix_pair(int i, int j)
-{
-  if (!explicit_coeff[i][j] && (!explicit_coeff[i][i] || !explicit_coeff[j][j]))
-    error->all(FLERR,
-               "pair aggjkr: coefficients for types {} {} are not set and cannot be mixed: "
-               "set pair_coeff {} {} and {} {}, or {} {} directly",
-               i, j, i, i, j, j, i, j);
-  const AggJKR::ContactMaterial m = explicit_coeff[i][j]
-      ? AggJKR::mix(pairmat[i][j], pairmat[i][j])
-      : AggJKR::mix(pairmat[i][i], pairmat[j][j]);
-  estar[i][j] = m.estar;
-  gamma_ij[i][j] = m.gamma;
-  damping_ij[i][j] = m.damping;
-  gstar[i][j] = m.gstar;
-  gtwist[i][j] = m.gtwist;
-  nu_ij[i][j] = m.nu;
-  roll_crit_ij[i][j] = m.roll_crit;
-  estar[j][i] = estar[i][j];
-  gamma_ij[j][i] = gamma_ij[i][j];
-  damping_ij[j][i] = damping_ij[i][j];
-  gstar[j][i] = gstar[i][j];
-  gtwist[j][i] = gtwist[i][j];
-  nu_ij[j][i] = nu_ij[i][j];
-  roll_crit_ij[j][i] = roll_crit_ij[i][j];
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairAggJKR::read_material_file(const std::string &file, int nnames, char **names,
-                                    Material *mat, int *found)
-{
-  const int ntypes = atom->ntypes;
-  for (int i = 0; i <= ntypes; i++) {
-    found[i] = 0;
-    mat[i] = Material{0.0, 0.0, 0.0, 0.0, 0.0};
-  }
-
-  // rank 0 reads the file (units checked against its UNITS: tag); a
-  // malformed line must stop every rank with the same message
-  std::string failure;
-  if (comm->me == 0) {
-    try {
-      PotentialFileReader reader(lmp, file, "aggjkr material");
-      char *line;
-      while ((line = reader.next_line(5))) {
-        std::string name;
-        Material m;
-        const std::string problem = AggJKR::parse_material_line(line, name, m);
-        if (!problem.empty()) throw std::runtime_error(problem);
-        for (int k = 0; k < nnames; k++)
-          if (name == names[k]) {
-            mat[k + 1] = m;
-            found[k + 1] = 1;
-          }
-      }
-    } catch (std::exception &e) {
-      failure = e.what();
-    }
-  }
-  int nfail = failure.size();
-  MPI_Bcast(&nfail, 1, MPI_INT, 0, world);
-  if (nfail) {
-    failure.resize(nfail);
-    MPI_Bcast(&failure[0], nfail, MPI_CHAR, 0, world);
-    error->all(FLERR,
-               "pair aggjkr: cannot read material file {}: {}. Each line must be 'name E nu "
-               "gamma C_D [xi_r_crit]' with numbers in the file's units",
-               file, failure);
-  }
-  MPI_Bcast(found, ntypes + 1, MPI_INT, 0, world);
-  MPI_Bcast(mat, AggJKR::MATERIAL_VALUES * (ntypes + 1), MPI_DOUBLE, 0, world);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1149,17 +960,6 @@ double PairAggJKR::contact_fpair(int i, int j, double dx, double dy, double dz) 
   return (cf.elastic + cf.damping) / r;
 }
 
-/* ---------------------------------------------------------------------- */
-
-const PairAggJKR::Material *PairAggJKR::type_material(int itype) const
-{
-  if (!allocated || itype < 1 || itype > atom->ntypes || !explicit_coeff[itype][itype])
-    return nullptr;
-  return &pairmat[itype][itype];
-}
-
-/* ---------------------------------------------------------------------- */
-
 /* ----------------------------------------------------------------------
    grains must not outgrow the radius the cutoff was set for at init
 ------------------------------------------------------------------------- */
@@ -1177,93 +977,6 @@ void PairAggJKR::check_radii_within_cutoff()
                "the run, for which the neighbor cutoff was set, and would miss contacts. With "
                "fix adapt diameter, grow the grains in several shorter runs",
                grown_all);
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairAggJKR::write_restart(FILE *fp)
-{
-  const int format = RESTART_FORMAT;
-  fwrite(&format, sizeof(int), 1, fp);
-  fwrite(&tangential, sizeof(int), 1, fp);
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      fwrite(&explicit_coeff[i][j], sizeof(int), 1, fp);
-      fwrite(&pairmat[i][j], sizeof(double), AggJKR::MATERIAL_VALUES, fp);
-    }
-}
-
-/* ----------------------------------------------------------------------
-   also reads the files of earlier versions, which have no format and
-   tangential model (they are frictionless) and 4 material values
-------------------------------------------------------------------------- */
-
-void PairAggJKR::read_restart(FILE *fp)
-{
-  allocate();
-  const int me = comm->me;
-  int first = 0;
-  if (me == 0) utils::sfread(FLERR, &first, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(&first, 1, MPI_INT, 0, world);
-  const bool versioned = first < 0;
-  if (versioned && first != RESTART_FORMAT)
-    error->all(FLERR, "Pair aggjkr restart data of format {} is unknown to this build (it "
-               "reads {}): the file was written by a newer USER-AGGJKR", -first, -RESTART_FORMAT);
-  restart_tangential = TANGENTIAL_NONE;
-  if (versioned && me == 0)
-    utils::sfread(FLERR, &restart_tangential, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(&restart_tangential, 1, MPI_INT, 0, world);
-  tangential = restart_tangential;
-  const int nvalues = versioned ? AggJKR::MATERIAL_VALUES : 4;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      pairmat[i][j] = Material{0.0, 0.0, 0.0, 0.0, 0.0};
-      if (me == 0) {
-        // an older file's first int was setflag[1][1]
-        if (versioned || i > 1 || j > 1)
-          utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-        else
-          setflag[i][j] = first;
-        utils::sfread(FLERR, &explicit_coeff[i][j], sizeof(int), 1, fp, nullptr, error);
-        utils::sfread(FLERR, &pairmat[i][j], sizeof(double), nvalues, fp, nullptr, error);
-      }
-      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      MPI_Bcast(&explicit_coeff[i][j], 1, MPI_INT, 0, world);
-      MPI_Bcast(&pairmat[i][j], AggJKR::MATERIAL_VALUES, MPI_DOUBLE, 0, world);
-      pairmat[j][i] = pairmat[i][j];
-      explicit_coeff[j][i] = explicit_coeff[i][j];
-    }
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairAggJKR::write_data(FILE *fp)
-{
-  for (int i = 1; i <= atom->ntypes; i++) {
-    const Material &m = pairmat[i][i];
-    fprintf(fp, "%d %.15g %.15g %.15g %.15g", i, m.E, m.nu, m.gamma, m.damping);
-    if (m.roll_crit > 0.0) fprintf(fp, " %.15g", m.roll_crit);
-    fputc('\n', fp);
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairAggJKR::write_data_all(FILE *fp)
-{
-  // read_data wants every pair: one that mixes says so (pair_coeff I J mix)
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      if (!explicit_coeff[i][j]) {
-        fprintf(fp, "%d %d mix\n", i, j);
-        continue;
-      }
-      const Material &m = pairmat[i][j];
-      fprintf(fp, "%d %d %.15g %.15g %.15g %.15g", i, j, m.E, m.nu, m.gamma, m.damping);
-      if (m.roll_crit > 0.0) fprintf(fp, " %.15g", m.roll_crit);
-      fputc('\n', fp);
-    }
 }
 
 /* ---------------------------------------------------------------------- */
