@@ -60,6 +60,20 @@ def grain_box(boundary="p p p", z=(-5e-7, 5e-7), grains=((0, 0, 0),), types=1, h
     return "\n" + "\n".join(lines) + "\n"
 
 
+def aggregates_preamble(boundary="p p f", pair="aggjkr", read_args="", after_read=""):
+    """The start every deck shares that reads aggjkr-build's data files: SI
+    units, atom_style sphere, molecule IDs kept on ghosts (the agg/*
+    computes need them), the data file, ghost velocities, skin 20 nm, and
+    pair_style 'pair' with ice. A str.format template: the test's own
+    .format fills {data} and {ice} (and any placeholder passed in here);
+    after_read goes right after read_data (change_box, newton, ...)."""
+    return (f"units si\natom_style sphere\natom_modify map array\nboundary {boundary}\n"
+            "fix mol all property/atom mol ghost yes\n"
+            f"read_data {{data}} fix mol NULL Molecules{read_args}\n{after_read}"
+            f"comm_modify vel yes\nneighbor 2e-8 bin\npair_style {pair}\n"
+            "pair_coeff * * {ice} ice\n")
+
+
 TWO_GRAINS = grain_box(grains=((0, 0, 0), (3e-7, 0, 0)))
 
 

@@ -11,8 +11,7 @@ import os
 import numpy as np
 import pytest
 
-from conftest import compute_vector
-from conftest import ICE_FILE, MASS, run_lmp
+from conftest import ICE_FILE, MASS, aggregates_preamble, compute_vector, run_lmp
 from test_computes import BOX, RAGG, add_aggregate, array, ring
 
 # the pile of test_computes.test_mpi_matches_serial_on_a_pile, squeezed by
@@ -20,16 +19,7 @@ from test_computes import BOX, RAGG, add_aggregate, array, ring
 # written to a restart file; the measurement then reads that one state on
 # 1 or 2 ranks (or shifted across the periodic boundaries) without the
 # walls, so that 'run 0' leaves the pair's forces alone in f
-SQUEEZE = """
-units si
-atom_style sphere
-boundary p p f
-fix mol all property/atom mol ghost yes
-read_data {data} fix mol NULL Molecules
-comm_modify vel yes
-neighbor 2e-8 bin
-pair_style aggjkr
-pair_coeff * * {ice} ice
+SQUEEZE = aggregates_preamble() + """
 fix walls all wall/aggjkr zlo 0 zhi $(zhi:%.17g) squeeze exp 2e-7
 fix nve all nve
 timestep 2e-11

@@ -7,8 +7,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import compute_vector
-from conftest import BIN, ICE_FILE, MASS, R_GRAIN, new_lammps, run_lmp
+from conftest import (BIN, ICE_FILE, MASS, R_GRAIN, aggregates_preamble, compute_vector,
+                      new_lammps, run_lmp)
 
 RAGG = 1.0e-6      # aggregate radius used by the computes here
 L = 4.0e-6         # periodic box side in x and y
@@ -243,16 +243,7 @@ def test_mpi_matches_serial_on_a_pile(tmp_path, pile10):
                 through_image += np.linalg.norm(delta) > 2 * R
     assert through_image >= 1 and direct >= 1, (direct, through_image)
 
-    deck = f"""
-units si
-atom_style sphere
-boundary p p f
-fix mol all property/atom mol ghost yes
-read_data {pile10} fix mol NULL Molecules
-comm_modify vel yes
-neighbor 2e-8 bin
-pair_style aggjkr
-pair_coeff * * {ICE_FILE} ice
+    deck = aggregates_preamble().format(data=pile10, ice=ICE_FILE) + f"""
 fix walls all wall/aggjkr zlo 0 zhi $(zhi:%.17g) squeeze exp 2e-7
 fix nve all nve
 timestep 2e-11

@@ -8,21 +8,11 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import ICE_FILE, ICE_PAIR, LMP, MPIRUN, read_state
+from conftest import ICE_FILE, ICE_PAIR, LMP, MPIRUN, aggregates_preamble, read_state
 
 
-DECK = """
-units si
-atom_style sphere
-atom_modify map array
-boundary p p f
-fix mol all property/atom mol ghost yes
-read_data {data} fix mol NULL Molecules
-comm_modify vel yes
-neighbor 2e-8 bin
+DECK = aggregates_preamble() + """
 neigh_modify delay 0 every 1 check yes
-pair_style aggjkr
-pair_coeff * * {ice} ice
 fix walls all wall/aggjkr zlo 0 zhi $(zhi:%.17g) squeeze exp 2e-7
 fix nve all nve
 timestep 2e-11

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from aggjkr.physics import jkr
-from conftest import compute_vector, fix_vector
-from conftest import (ICE_FILE, ICE_PAIR, R_GRAIN, TWO_GRAINS, force_on, grain_box, jkr_stat,
-                      LAMMPS_DATE, needs_lammps, new_lammps, roots_force)
+from conftest import (ICE_FILE, ICE_PAIR, LAMMPS_DATE, R_GRAIN, TWO_GRAINS, compute_vector,
+                      fix_vector, force_on, grain_box, jkr_stat, needs_lammps, new_lammps,
+                      roots_force)
 
 D0, FC = ICE_PAIR.delta0, ICE_PAIR.Fc
 

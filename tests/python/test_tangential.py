@@ -11,8 +11,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import (BIN, ICE_FILE, ICE_PAIR, R_GRAIN, force_on, grain_box, new_lammps,
-                      read_state, run_lmp)
+from conftest import (BIN, ICE_FILE, ICE_PAIR, R_GRAIN, aggregates_preamble, force_on, grain_box,
+                      new_lammps, read_state, run_lmp)
 
 E, NU, GAMMA, ROLL_CRIT = 7e9, 0.25, 0.1, 8e-10
 RSTAR = R_GRAIN / 2
@@ -156,19 +156,11 @@ def test_twisting_spring_and_limit():
 # ---------------------------------------------------------------------------
 # an aggregate of grains that translate and rotate
 
-AGGREGATE_DECK = """
-units si
-atom_style sphere
-boundary {boundary}
-fix mol all property/atom mol ghost yes
-read_data {data} fix mol NULL Molecules extra/atom/types 0
-change_box all x final -2e-6 2e-6 y final -2e-6 2e-6 z final -2e-6 2e-6
-comm_modify vel yes
-newton {newton} on
-neighbor 2e-8 bin
+AGGREGATE_DECK = aggregates_preamble(
+    boundary="{boundary}", pair="{pair} tangential wada", read_args=" extra/atom/types 0",
+    after_read="change_box all x final -2e-6 2e-6 y final -2e-6 2e-6 z final -2e-6 2e-6\n"
+               "newton {newton} on\n") + """
 neigh_modify delay 0 every 1 check yes
-pair_style {pair} tangential wada
-pair_coeff * * {ice} ice
 velocity all create 1e5 4928 dist gaussian
 variable spinx atom 4e8*sin(1.7*id)
 variable spiny atom 4e8*cos(2.3*id)
@@ -427,19 +419,11 @@ def test_wall_follows_the_pair_and_can_be_frictionless():
         lmp.close()
 
 
-SQUEEZE_DECK = """
-units si
-atom_style sphere
-boundary p p f
-fix mol all property/atom mol ghost yes
-read_data {data} fix mol NULL Molecules
-change_box all x final -2e-6 2e-6 y final -2e-6 2e-6 z final -9.43e-7 9.43e-7
-comm_modify vel yes
-newton {newton} on
-neighbor 2e-8 bin
+SQUEEZE_DECK = aggregates_preamble(
+    pair="aggjkr tangential wada",
+    after_read="change_box all x final -2e-6 2e-6 y final -2e-6 2e-6 z final -9.43e-7 9.43e-7\n"
+               "newton {newton} on\n") + """
 neigh_modify delay 0 every 1 check yes
-pair_style aggjkr tangential wada
-pair_coeff * * {ice} ice
 # the outermost grains (centres at +-8.442e-7) touch both walls at the start
 fix walls all wall/aggjkr zlo -9.43e-7 zhi 9.43e-7 squeeze exp 1e-6
 velocity all create 1e5 4928 dist gaussian

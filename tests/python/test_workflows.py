@@ -6,10 +6,9 @@ import os
 import subprocess
 
 import numpy as np
-import pytest
 
-from conftest import (BIN, ICE_FILE, ICE_WALL, R_GRAIN, TWO_GRAINS, force_on, grain_box,
-                      needs_lammps, new_lammps, run_lmp)
+from conftest import (BIN, ICE_FILE, ICE_WALL, R_GRAIN, force_on, grain_box, needs_lammps,
+                      new_lammps, run_lmp)
 from test_robustness import raises
 
 ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
