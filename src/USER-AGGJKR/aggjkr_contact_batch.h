@@ -4,21 +4,21 @@
 
    The contacts pair aggjkr gathers for one vectorised evaluation: the
    force loop's private layout, included by the pair's .cpp files only
-   (pair_aggjkr.h declares it, as the LAMMPS style rule asks).
+   (pair_aggjkr.h declares it, as the LAMMPS style rule asks; it is
+   PairAggJKR::ContactBatch there).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_AGGJKR_CONTACT_BATCH_H
 #define LMP_AGGJKR_CONTACT_BATCH_H
 
 #include "aggjkr_tangential_law.h"
-#include "pair_aggjkr.h"
 
 namespace LAMMPS_NS {
 
 // one per thread in the /omp style, side by side in a vector: the pads
 // keep one thread's writes (n, the results) off the cache lines of the
 // next thread's batch
-struct PairAggJKR::ContactBatch {
+struct AggJKRContactBatch {
   static constexpr int SIZE = 64;
   char pad_front[64];
   int n;

@@ -162,48 +162,6 @@ PairAggJKR::~PairAggJKR()
 
 /* ---------------------------------------------------------------------- */
 
-void PairAggJKR::allocate()
-{
-  allocated = 1;
-  const int n = atom->ntypes + 1;
-  memory->create(setflag, n, n, "pair:setflag");
-  memory->create(cutsq, n, n, "pair:cutsq");
-  pairmat = (Material **) memory->smalloc(n * sizeof(Material *), "pair:pairmat");
-  fixed_contact = (Contact **) memory->smalloc(n * sizeof(Contact *), "pair:fixed_contact");
-  Material *mblock = (Material *) memory->smalloc(n * n * sizeof(Material), "pair:pairmat");
-  Contact *cblock = (Contact *) memory->smalloc(n * n * sizeof(Contact), "pair:fixed_contact");
-  fixed_tangential = (AggJKR::Tangential **) memory->smalloc(n * sizeof(AggJKR::Tangential *),
-                                                             "pair:fixed_tangential");
-  auto *tblock = (AggJKR::Tangential *) memory->smalloc(n * n * sizeof(AggJKR::Tangential),
-                                                        "pair:fixed_tangential");
-  for (int i = 0; i < n; i++) {
-    pairmat[i] = mblock + i * n;
-    fixed_contact[i] = cblock + i * n;
-    fixed_tangential[i] = tblock + i * n;
-  }
-  memory->create(estar, n, n, "pair:estar");
-  memory->create(gamma_ij, n, n, "pair:gamma");
-  memory->create(damping_ij, n, n, "pair:damping");
-  memory->create(gstar, n, n, "pair:gstar");
-  memory->create(gtwist, n, n, "pair:gtwist");
-  memory->create(nu_ij, n, n, "pair:nu");
-  memory->create(roll_crit_ij, n, n, "pair:roll_crit");
-  memory->create(explicit_coeff, n, n, "pair:explicit_coeff");
-  memory->create(fixed_flag, n, n, "pair:fixed_flag");
-  for (int i = 0; i < n; i++)
-    for (int j = 0; j < n; j++) {
-      setflag[i][j] = explicit_coeff[i][j] = fixed_flag[i][j] = 0;
-      estar[i][j] = gamma_ij[i][j] = damping_ij[i][j] = 0.0;
-      gstar[i][j] = gtwist[i][j] = nu_ij[i][j] = roll_crit_ij[i][j] = 0.0;
-      pairmat[i][j] = Material{0.0, 0.0, 0.0, 0.0, 0.0};
-    }
-  type_rmin = new double[n];
-  type_rmax = new double[n];
-  type_mmin = new double[n];
-}
-
-/* ---------------------------------------------------------------------- */
-
 static const char SETTINGS_USAGE[] =
     "pair_style aggjkr [tangential none|wada] [check_cores yes|no]";
 

@@ -34,6 +34,8 @@ struct Tangential;
 
 namespace LAMMPS_NS {
 
+struct AggJKRContactBatch;    // aggjkr_contact_batch.h
+
 class PairAggJKR : public Pair {
  public:
   // entries of the global vector (compute pair ID all pair aggjkr)
@@ -96,7 +98,7 @@ class PairAggJKR : public Pair {
   int history_values;        // values per contact in fix NEIGH_HISTORY
 
   // contacts gathered for one vectorised evaluation (aggjkr_contact_batch.h)
-  struct ContactBatch;
+  using ContactBatch = AggJKRContactBatch;
   struct Tally {
     double contacts = 0.0, formed = 0.0, broken = 0.0, power = 0.0, break_energy = 0.0;
     double slip_energy = 0.0, stiffening = 0.0;
