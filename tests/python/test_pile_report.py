@@ -321,6 +321,52 @@ def test_pile_compare_refuses_runs_of_different_squeezes(tmp_path, capsys):
     assert not (tmp_path / "c.png").exists()
 
 
+def test_pile_rate_gives_the_fast_runs_bias(tmp_path, capsys):
+    """pile-rate on one pile squeezed at tau and 2.5 tau (the same L_z rows
+    in 2.5x the time and steps), the slow run's pressures 0.8x the fast one's: the
+    table gives the ratio 0.8 at every phi_str, and P_dyn = 1/2 rho phi
+    v_wall^2 of the slow run is (1/2.5)^2 of the fast one's; runs of two
+    piles, or in the wrong order, are refused."""
+    def slower(rows):
+        rows[:, 0] *= 2.5           # 2.5x the steps of the same dt
+        rows[:, 1] *= 2.5
+        rows[:, 4:6] *= 0.8
+    fast, slow, rows, _ = make_pair(tmp_path, slower)
+    out = tmp_path / "rate.png"
+    assert main(["pile-rate", "--fast", str(fast), "--slow", str(slow), "--r-agg", str(R_AGG_R),
+                 "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert f"tau = {TAU:.4g} s (fast) and {2.5 * TAU:.4g} s (slow)" in text
+    s = rows[:, 3] / P.phi_agg
+    checked = 0
+    for line in text.splitlines():
+        if not line.startswith(("| 0.8 |", "| 1 |")):
+            continue
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        s0 = float(cells[0])
+        sel = np.abs(s - s0) <= 0.05 * s0
+        p0 = np.mean(0.5 * (rows[sel, 4] + rows[sel, 5]))
+        assert cells[1] == f"{p0:.4g} -> {0.8 * p0:.4g}" and cells[2] == "0.8"
+        dyn_fast, dyn_slow = (float(v) for v in cells[3].split(","))
+        assert dyn_slow / dyn_fast == pytest.approx(1 / 2.5 ** 2, rel=2e-3)   # 3 digits printed
+        v = H / rows[sel, 3] / TAU                      # the fast wall's speed, L_z / tau
+        assert dyn_fast == pytest.approx(np.mean(0.5 * P.rho * rows[sel, 3] * v ** 2), rel=2e-3)
+        checked += 1
+    assert checked == 2 and out.exists()
+    # refused: the slow run given as --fast; and two different piles
+    assert main(["pile-rate", "--fast", str(slow), "--slow", str(fast), "--r-agg", str(R_AGG_R),
+                 "--out", str(tmp_path / "x.png")]) == 1
+    assert "must be squeezed more slowly" in capsys.readouterr().err
+    other = tmp_path / "other"
+    other.mkdir()
+    moved = rows.copy()
+    moved[:, 3] *= 1.01
+    make_run(other, moved)
+    assert main(["pile-rate", "--fast", str(fast), "--slow", str(other), "--r-agg", str(R_AGG_R),
+                 "--out", str(tmp_path / "y.png")]) == 1
+    assert "not the same pile" in capsys.readouterr().err
+
+
 def test_committed_friction_pair_is_one_squeeze_and_redraws(tmp_path):
     """examples/pile-compression/results-friction holds the same pile
     squeezed without (none/) and with friction (wada/) to phi >= 0.65 at

@@ -1,9 +1,11 @@
 # SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
-"""Two runs of examples/pile-compression side by side, the same pile
+"""Two runs of examples/pile-compression side by side: the same pile
 squeezed the same way with frictionless and with frictional grains
-(-var tangential wada): their pressure, <Z_str>, <delta_agg> and V_rot,RMS
+(-var tangential wada; python3 -m aggjkr pile-compare), or the same pile
+squeezed at two rates (python3 -m aggjkr pile-rate: the rate bias of a
+fast run, measured). Their pressure, <Z_str>, <delta_agg> and V_rot,RMS
 against phi_str in one figure, and a table of both at the phi_str of the
-pile report. python3 -m aggjkr pile-compare.
+pile report.
 """
 import matplotlib.pyplot as plt
 import numpy as np
@@ -49,6 +51,65 @@ def _window_means(run, phi_str_points, rel=0.05):
         out[s0] = tuple(float(np.mean(v[sel])) if sel.any() else float("nan")
                         for v in (P, c["Z_str"], c["delta_agg"], c["Z"]))
     return out
+
+
+def load_rates(fast_dir, slow_dir):
+    """The same pile (the same phi and L_z in the first row: one data file)
+    squeezed at two taus with one dt, the slow one second."""
+    runs = (PileRun(fast_dir, require_all=False), PileRun(slow_dir, require_all=False))
+    (a, b), (ca, cb) = runs, (runs[0].curve, runs[1].curve)
+    for what in ("phi", "L_z"):
+        if not abs(ca[what][0] - cb[what][0]) <= 1e-6 * abs(ca[what][0]):
+            raise FormatError(f"not the same pile: {what} {ca[what][0]:.6g} at the start of "
+                              f"{fast_dir}, {cb[what][0]:.6g} of {slow_dir}; a rate comparison "
+                              "needs one data file (one builder seed) squeezed twice")
+    if not abs(_timestep(a) - _timestep(b)) <= SAME_SQUEEZE * _timestep(a):
+        raise FormatError(f"the runs have different timesteps ({_timestep(a):.3g} and "
+                          f"{_timestep(b):.3g} s): that would be a second difference")
+    if not b.tau() > (1 + SAME_SQUEEZE) * a.tau():
+        raise FormatError(f"--slow ({slow_dir}, tau = {b.tau():.4g} s) must be squeezed more "
+                          f"slowly than --fast ({fast_dir}, tau = {a.tau():.4g} s)")
+    return runs
+
+
+def _dynamic_pressure(run, s0, rel=0.05):
+    c = run.curve
+    sel = rows_near(c["phi"] / model.DEFAULT.phi_agg, s0, rel)
+    return float(np.mean(model.P_dyn(c["phi"][sel], run.v_wall()[sel]))) if sel.any() \
+        else float("nan")
+
+
+def rate_table(runs, r_agg, phi_str_points=PHI_STR_POINTS):
+    """Markdown lines: the fast and the slow squeeze of one pile at each
+    phi_str (means over the rows within +-5%), their P_dyn, the slow one's
+    pressure over the fast one's (the fast run's rate bias), and the model's
+    stage formulas there."""
+    p = model.DEFAULT
+    fast, slow = runs
+    a, b = (_window_means(run, phi_str_points) for run in runs)
+    lines = [f"r_agg = {r_agg / p.r:.0f} r, the same pile at tau = {fast.tau():.4g} s (fast) and "
+             f"{slow.tau():.4g} s (slow), dt = {_timestep(fast):.3g} s; means over the rows "
+             "within +-5% of each phi_str (P: of P_top and P_bottom)", "",
+             "| phi_str | P fast -> slow (Pa) | slow / fast | P_dyn fast, slow (Pa) | P_S1 (Pa) "
+             "| P_S2 (Pa) | <Z_str> | <delta_agg>/r |",
+             "|---|---|---|---|---|---|---|---|"]
+    for s0 in phi_str_points:
+        (pa, za, da, _), (pb, zb, db, _) = a[s0], b[s0]
+        if np.isnan(pa) or np.isnan(pb):
+            lines.append(f"| {s0:g} | not reached by both | | | | | | |")
+            continue
+        s1 = float(model.P_S1(np.array([s0]), r_agg, p)[0])
+        s2 = float(model.P_S2(np.array([s0]), r_agg, p)[0])
+        ratio = f"{pb / pa:.3g}" if pa > 0 and pb > 0 else "-"
+        lines.append(f"| {s0:g} | {pa:.4g} -> {pb:.4g} | {ratio} | "
+                     f"{_dynamic_pressure(fast, s0):.3g}, {_dynamic_pressure(slow, s0):.3g} | "
+                     f"{s1:.3g} | {s2:.3g} | {za:.3g} -> {zb:.3g} | "
+                     f"{da / p.r:.3g} -> {db / p.r:.3g} |")
+    s = [run.curve["phi"] / p.phi_agg for run in runs]
+    z4 = [first_crossing(si, run.curve["Z_str"], 4.0) for si, run in zip(s, runs)]
+    lines += ["", f"<Z_str> first reaches 4 at phi_str = {z4[0]:.3f} (fast) -> {z4[1]:.3f} (slow)",
+              f"phi reached: {runs[0].curve['phi'][-1]:.4f} and {runs[1].curve['phi'][-1]:.4f}"]
+    return lines
 
 
 def table(runs, r_agg, phi_str_points=PHI_STR_POINTS):
@@ -131,6 +192,14 @@ def _pile_compare(a):
     print(f"wrote {figure(a.out, runs, r_agg)}")
 
 
+def _pile_rate(a):
+    runs = load_rates(a.fast, a.slow)
+    r_agg = a.r_agg * model.DEFAULT.r
+    print("\n".join(rate_table(runs, r_agg)))
+    labels = tuple(f"tau = {run.tau():.3g} s" for run in runs)
+    print(f"wrote {figure(a.out, runs, r_agg, labels=labels)}")
+
+
 def register(sub):
     s = sub.add_parser("pile-compare", help="two pile runs of the same squeeze without and with "
                        "friction: pressure, <Z_str>, <delta_agg> and V_rot,RMS, and a table")
@@ -139,3 +208,10 @@ def register(sub):
     s.add_argument("--r-agg", type=float, required=True, help="in grain radii")
     s.add_argument("--out", required=True)
     s.set_defaults(run=_pile_compare)
+    s = sub.add_parser("pile-rate", help="one pile squeezed at two taus: pressure, <Z_str>, "
+                       "<delta_agg> and V_rot,RMS, and a table of the fast run's rate bias")
+    s.add_argument("--fast", required=True)
+    s.add_argument("--slow", required=True)
+    s.add_argument("--r-agg", type=float, required=True, help="in grain radii")
+    s.add_argument("--out", required=True)
+    s.set_defaults(run=_pile_rate)
