@@ -16,6 +16,8 @@ from ..physics import model
 from . import plots
 
 PHI_STR_POINTS = (0.3, 0.45, 0.6, 0.8, 1.0, 1.2)
+# the rate table also resolves stage 1, where the rate matters most
+RATE_PHI_STR_POINTS = (0.2, 0.3, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8, 1.0, 1.2)
 # the squeezes must agree this well for the runs to be compared (tau from
 # L_z(t), dt from the rows' time and step)
 SAME_SQUEEZE = 0.01
@@ -79,7 +81,7 @@ def _dynamic_pressure(run, s0, rel=0.05):
         else float("nan")
 
 
-def rate_table(runs, r_agg, phi_str_points=PHI_STR_POINTS):
+def rate_table(runs, r_agg, phi_str_points=RATE_PHI_STR_POINTS):
     """Markdown lines: the fast and the slow squeeze of one pile at each
     phi_str (means over the rows within +-5%), their P_dyn, the slow one's
     pressure over the fast one's (the fast run's rate bias), and the model's
