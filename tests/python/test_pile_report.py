@@ -212,7 +212,7 @@ def test_read_dump_refuses_truncated_block(tmp_path):
 
 
 def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path):
-    """examples/pile-compression/results-aspect: two seeds of the pile at
+    """examples/pile-compression/results-aspect: three seeds of the pile at
     the paper's aspect. Facts that a wrong commit would break: the solid
     height N (4 pi/3) r_agg^3 / L^2 is the paper's 5.82 r_agg (L_z phi is
     constant through the squeeze), the squeeze is exp with the stated tau,
@@ -221,7 +221,7 @@ def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path):
     report redraws from what is committed, the model's figures included."""
     from conftest import ROOT
     base = os.path.join(ROOT, "examples", "pile-compression", "results-aspect")
-    seeds = [os.path.join(base, f"r12-s{k}-t1e-5") for k in (1, 2)]
+    seeds = [os.path.join(base, f"r12-s{k}-t1e-5") for k in (1, 2, 3)]
     for d in seeds:
         run = pile_run.PileRun(d, require_all=False)
         c = run.curve
