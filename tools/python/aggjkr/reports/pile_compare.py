@@ -93,7 +93,7 @@ def rate_table(runs, r_agg, phi_str_points=RATE_PHI_STR_POINTS):
              f"{slow.tau():.4g} s (slow), dt = {_timestep(fast):.3g} s; means over the rows "
              "within +-5% of each phi_str (P: of P_top and P_bottom)", "",
              "| phi_str | P fast -> slow (Pa) | slow / fast | P_dyn fast, slow (Pa) | P_S1 (Pa) "
-             "| P_S2 (Pa) | <Z_str> | <delta_agg>/r |",
+             "| P_S2, the paper's law (Pa) | <Z_str> | <delta_agg>/r |",
              "|---|---|---|---|---|---|---|---|"]
     for s0 in phi_str_points:
         (pa, za, da, _), (pb, zb, db, _) = a[s0], b[s0]
