@@ -42,17 +42,25 @@ def load(without_dir, with_dir):
 
 
 def _window_means(run, phi_str_points, rel=0.05):
-    """{phi_str: (P, Z_str, delta_agg, Z)}: means over the rows within +-rel
-    of each phi_str (P: the mean of P_top and P_bottom), nan if not reached."""
+    """{phi_str: (P, Z_str, delta_agg, Z, P_dyn)}: means over the rows within
+    +-rel of each phi_str (P: the mean of P_top and P_bottom; P_dyn of the
+    run's own wall speed), nan if not reached."""
     c = run.curve
     s = c["phi"] / model.DEFAULT.phi_agg
     P = 0.5 * (c["P_top"] + c["P_bottom"])
+    P_dyn = model.P_dyn(c["phi"], run.v_wall())
     out = {}
     for s0 in phi_str_points:
         sel = rows_near(s, s0, rel)
         out[s0] = tuple(float(np.mean(v[sel])) if sel.any() else float("nan")
-                        for v in (P, c["Z_str"], c["delta_agg"], c["Z"]))
+                        for v in (P, c["Z_str"], c["delta_agg"], c["Z"], P_dyn))
     return out
+
+
+def _z_str_reaches_4(runs):
+    """phi_str where each run's <Z_str> first reaches 4."""
+    return [first_crossing(run.curve["phi"] / model.DEFAULT.phi_agg, run.curve["Z_str"], 4.0)
+            for run in runs]
 
 
 def load_rates(fast_dir, slow_dir):
@@ -74,13 +82,6 @@ def load_rates(fast_dir, slow_dir):
     return runs
 
 
-def _dynamic_pressure(run, s0, rel=0.05):
-    c = run.curve
-    sel = rows_near(c["phi"] / model.DEFAULT.phi_agg, s0, rel)
-    return float(np.mean(model.P_dyn(c["phi"][sel], run.v_wall()[sel]))) if sel.any() \
-        else float("nan")
-
-
 def rate_table(runs, r_agg, phi_str_points=RATE_PHI_STR_POINTS):
     """Markdown lines: the fast and the slow squeeze of one pile at each
     phi_str (means over the rows within +-5%), their P_dyn, the slow one's
@@ -96,7 +97,7 @@ def rate_table(runs, r_agg, phi_str_points=RATE_PHI_STR_POINTS):
              "| P_S2, the paper's law (Pa) | <Z_str> | <delta_agg>/r |",
              "|---|---|---|---|---|---|---|---|"]
     for s0 in phi_str_points:
-        (pa, za, da, _), (pb, zb, db, _) = a[s0], b[s0]
+        (pa, za, da, _, dyn_a), (pb, zb, db, _, dyn_b) = a[s0], b[s0]
         if np.isnan(pa) or np.isnan(pb):
             lines.append(f"| {s0:g} | not reached by both | | | | | | |")
             continue
@@ -104,11 +105,10 @@ def rate_table(runs, r_agg, phi_str_points=RATE_PHI_STR_POINTS):
         s2 = float(model.P_S2(np.array([s0]), r_agg, p)[0])
         ratio = f"{pb / pa:.3g}" if pa > 0 and pb > 0 else "-"
         lines.append(f"| {s0:g} | {pa:.4g} -> {pb:.4g} | {ratio} | "
-                     f"{_dynamic_pressure(fast, s0):.3g}, {_dynamic_pressure(slow, s0):.3g} | "
+                     f"{dyn_a:.3g}, {dyn_b:.3g} | "
                      f"{s1:.3g} | {s2:.3g} | {za:.3g} -> {zb:.3g} | "
                      f"{da / p.r:.3g} -> {db / p.r:.3g} |")
-    s = [run.curve["phi"] / p.phi_agg for run in runs]
-    z4 = [first_crossing(si, run.curve["Z_str"], 4.0) for si, run in zip(s, runs)]
+    z4 = _z_str_reaches_4(runs)
     lines += ["", f"<Z_str> first reaches 4 at phi_str = {z4[0]:.3f} (fast) -> {z4[1]:.3f} (slow)",
               f"phi reached: {runs[0].curve['phi'][-1]:.4f} and {runs[1].curve['phi'][-1]:.4f}"]
     return lines
@@ -127,7 +127,7 @@ def table(runs, r_agg, phi_str_points=PHI_STR_POINTS):
              "| <delta_agg>/r | <Z> |",
              "|---|---|---|---|---|---|---|"]
     for s0 in phi_str_points:
-        (pa, za, da, Za), (pb, zb, db, Zb) = a[s0], b[s0]
+        (pa, za, da, Za, _), (pb, zb, db, Zb, _) = a[s0], b[s0]
         if np.isnan(pa) or np.isnan(pb):
             lines.append(f"| {s0:g} | not reached by both | | | | | |")
             continue
@@ -137,7 +137,7 @@ def table(runs, r_agg, phi_str_points=PHI_STR_POINTS):
                      f"{za:.3g} -> {zb:.3g} | {da / p.r:.3g} -> {db / p.r:.3g} | "
                      f"{Za:.4g} -> {Zb:.4g} |")
     s = [run.curve["phi"] / p.phi_agg for run in runs]
-    z4 = [first_crossing(si, run.curve["Z_str"], 4.0) for si, run in zip(s, runs)]
+    z4 = _z_str_reaches_4(runs)
     drop = [rotation_drop(si, run.curve["V_rot"]) for si, run in zip(s, runs)]
     lines += ["", f"<Z_str> first reaches 4 at phi_str = {z4[0]:.3f} -> {z4[1]:.3f}",
               f"V_rot,RMS falls fastest at phi_str = {drop[0]:.3f} -> {drop[1]:.3f}",
