@@ -137,8 +137,7 @@ void ComputeAggContact::sum_forces()
 {
   NeighList *list = pair->list;
   FixNeighHistory *hist = pair->history_fix();
-  if (!list || !hist || !hist->firstflag)
-    error->all(FLERR, "Compute agg/contact forces yes needs a force evaluation first (run 0)");
+  check_contact_flags(lmp, list, hist, "Compute agg/contact forces yes");
   if (!ghosts_checked) {
     check_ghost_molecules(lmp, "Compute agg/contact forces yes");
     ghosts_checked = true;

@@ -73,8 +73,7 @@ void ComputeAggCoordination::count()
 
   NeighList *list = pair->list;
   FixNeighHistory *hist = pair->history_fix();
-  if (!list || !hist || !hist->firstflag)
-    error->all(FLERR, "Compute agg/coordination needs a force evaluation first (run 0)");
+  check_contact_flags(lmp, list, hist, "Compute agg/coordination");
   if (!ghosts_checked) {
     check_ghost_molecules(lmp, "Compute agg/coordination");
     ghosts_checked = true;

@@ -118,8 +118,11 @@ def force_on(lmp, tag):
     return np.array(f[list(tags).index(tag)])
 
 
-def run_lmp(deck_text, workdir, np_ranks=1, args=()):
-    """Run the lmp binary on a deck; return (returncode, screen text)."""
+def run_lmp(deck_text, workdir, np_ranks=1, args=(), timeout=900):
+    """Run the lmp binary on a deck; return (returncode, screen text).
+    A run past timeout seconds (a deadlock: ranks waiting on each other)
+    returns 124 and what it printed, so a hang fails its test instead of
+    the whole CI job."""
     deck = os.path.join(workdir, "in.deck")
     with open(deck, "w") as f:
         f.write(deck_text)
@@ -127,7 +130,13 @@ def run_lmp(deck_text, workdir, np_ranks=1, args=()):
     if np_ranks > 1:
         cmd = [MPIRUN, "-np", str(np_ranks), "--allow-run-as-root", "--oversubscribe"] + cmd
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    res = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, env=env)
+    try:
+        res = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, env=env,
+                             timeout=timeout)
+    except subprocess.TimeoutExpired as e:
+        text = (e.stdout or b"") + (e.stderr or b"")
+        text = text.decode(errors="replace") if isinstance(text, bytes) else text
+        return 124, text + f"\n[run_lmp: killed after {timeout} s]"
     return res.returncode, res.stdout + res.stderr
 
 

@@ -25,6 +25,10 @@ fix nve all nve
 timestep 2e-11
 run {steps}
 write_restart {restart}
+# the same state in a box twice as tall (test_a_rank_without_grains)
+unfix walls
+change_box all z final $(zlo:%.17g) $(2*zhi-zlo:%.17g) units box
+write_restart {restart}.tall
 """
 MEASURE = """
 units si
@@ -128,6 +132,43 @@ def test_aggregate_forces_match_the_grain_forces_on_ranks_and_images(tmp_path, s
         np.testing.assert_array_equal(rows2[:, :2], rows[:, :2])
         np.testing.assert_allclose(rows2[:, 5:9], rows[:, 5:9], rtol=0, atol=1e-9 * scale)
         assert stress2 == pytest.approx(stress, rel=1e-8)
+
+
+# the squeezed pile in a box twice as tall (written by the fixture), read on
+# 2 ranks split in z: the upper rank owns no grain from the start (as
+# in.aggregate-forces on a restart file of a squeezed pile), so it has no
+# per-grain contact flags
+EMPTY_RANK = """
+units si
+processors {procs}
+read_restart {restart}
+fix mol all property/atom mol ghost yes
+comm_modify vel yes
+neighbor 2e-8 bin
+pair_style aggjkr
+pair_coeff * * {ice} ice
+compute chunk all chunk/atom molecule
+compute cont all agg/contact chunk {R} forces yes
+compute coord all agg/coordination
+run 0
+print "VALUES $(c_cont[1]) $(c_cont[4]:%.17g) $(c_coord[1]:%.17g) $(c_coord[2]:%.17g)"
+"""
+
+
+def test_a_rank_without_grains(tmp_path, squeezed):
+    """Both computes' collective checks on a rank that owns nothing: the
+    same numbers as on one rank, not a deadlock."""
+    values = {}
+    for name, ranks, procs in (("n1", 1, "1 1 1"), ("n2", 2, "1 1 2")):
+        w = tmp_path / name
+        os.makedirs(w)
+        deck = EMPTY_RANK.format(procs=procs, restart=squeezed + ".tall", ice=ICE_FILE,
+                                 R=1.1e-6)
+        rc, out = run_lmp(deck, str(w), ranks, timeout=300)
+        assert rc == 0, out
+        values[name] = [float(x) for x in out.split("VALUES ")[1].split()[:4]]
+    assert values["n1"][0] >= 4
+    np.testing.assert_allclose(values["n2"], values["n1"], rtol=1e-9)
 
 
 @pytest.mark.parametrize("compute", [f"agg/contact chunk {RAGG} forces yes", "agg/coordination"])
