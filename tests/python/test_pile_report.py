@@ -164,6 +164,20 @@ def test_report_writes_every_figure_and_table(tmp_path):
     assert min(abs(np.array(chosen) - 0.292)) < 0.02
 
 
+def test_a_run_stopped_in_stage_1_reports_what_it_has_not_reached(tmp_path):
+    """A run read before it gets far (a job still going, or one that stopped
+    at phi_str 0.24): what needs later rows reads 'not reached', never nan."""
+    run_dir = tmp_path / "run"
+    run_dir.mkdir()
+    make_run(run_dir, curve_rows(n=100, phi_end=0.12))
+    assert main(["pile-report", str(run_dir), "--r-agg", str(R_AGG_R),
+                 "--out", str(tmp_path / "out")]) == 0
+    text = (tmp_path / "out" / "summary.md").read_text()
+    assert "nan" not in text
+    assert "<Z_str> first reaches 4 at phi_str = not reached in this run" in text
+    assert "V_rot,RMS falls fastest at phi_str = not reached in this run" in text
+
+
 def test_repeated_rows_kept_once(tmp_path):
     rows = curve_rows(n=50)
     make_run(tmp_path, rows)

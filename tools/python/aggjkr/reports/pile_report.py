@@ -34,6 +34,12 @@ FIGURES = ("pressure", "Z_str", "delta_agg", "delta_agg_cdf", "angles", "velocit
            "phi_sect", "cross_sections", "snapshots")
 
 
+def _found(value, fmt=".3f", missing="not reached in this run"):
+    """A measured phi_str or ratio, or what a run too short to have it lacks
+    (never a bare nan in the summary)."""
+    return format(value, fmt) if np.isfinite(value) else missing
+
+
 def _save(fig, path):
     return plots.finish(fig, path, dpi=110)
 
@@ -269,9 +275,9 @@ def summary(run, r_agg, p):
         else:
             lines.append(f"| {s0:g} | {pt:.4g} | {pb:.4g} | {pm:.4g} | {st} | {ratio:.3g} |")
     z4 = first_crossing(s, c["Z_str"], 4.0)
-    lines += ["", f"<Z_str> first reaches 4 at phi_str = {z4:.3f} "
+    lines += ["", f"<Z_str> first reaches 4 at phi_str = {_found(z4)} "
               f"(the paper's law (6/0.64) phi_str gives 0.427)",
-              f"V_rot,RMS falls fastest at phi_str = {rotation_drop(s, c['V_rot']):.3f} "
+              f"V_rot,RMS falls fastest at phi_str = {_found(rotation_drop(s, c['V_rot']))} "
               "(paper: 0.55 at 32 r, 0.48 at 64 r)"]
     pdyn = model.P_dyn(c["phi"], run.v_wall(), p)
     P = mean_pressure(run)
@@ -280,8 +286,8 @@ def summary(run, r_agg, p):
     # rows where the running mean is not positive count as P_dyn above it
     ratio = pdyn[above] / np.where(P[above] > 0, P[above], np.nan)
     worst = float(np.nanmax(ratio)) if np.isfinite(ratio).any() else float("nan")
-    lines.append(f"P_dyn / measured P (running mean) above phi_str = 0.3: at most {worst:.3g}"
-                 f" where P > 0 ({int(np.sum(P[above] <= 0))} rows with P <= 0); "
+    lines.append("P_dyn / measured P (running mean) above phi_str = 0.3: at most "
+                 f"{_found(worst, '.3g', 'nothing (no such row)')} where P > 0 ({int(np.sum(P[above] <= 0))} rows with P <= 0); "
                  + ("below 10% throughout" if not over.any() else
                     f"above 10% at {over.sum()} of {above.sum()} rows (largest phi_str "
                     f"{s[over].max():.3f})"))
