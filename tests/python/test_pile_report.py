@@ -225,34 +225,37 @@ def test_read_dump_refuses_truncated_block(tmp_path):
         pile_run.read_dump(str(tmp_path / "d.dump"))
 
 
-def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path):
-    """examples/pile-compression/results-aspect: three seeds of the pile at
-    the paper's aspect. Facts that a wrong commit would break: the solid
-    height N (4 pi/3) r_agg^3 / L^2 is the paper's 5.82 r_agg (L_z phi is
-    constant through the squeeze), the squeeze is exp with the stated tau,
-    the runs reach stage 3, and in stage 2 the two walls feel the same
-    pressure (quasi-static: the paper finds P_top = P_bottom there). The
-    report redraws from what is committed, the model's figures included."""
+@pytest.mark.parametrize("r_agg_r, seeds", [(12, (1, 2, 3)), (16, (1,))])
+def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path, r_agg_r, seeds):
+    """examples/pile-compression/results-aspect: three seeds of 12 r and one
+    of 16 r at the paper's aspect. Facts that a wrong commit would break:
+    the solid height N (4 pi/3) r_agg^3 / L^2 is the paper's 5.82 r_agg (L_z
+    phi is constant through the squeeze), the squeeze is exp with the
+    stated tau, the runs reach stage 3, and in stage 2 the two walls feel
+    the same pressure (quasi-static: the paper finds P_top = P_bottom
+    there). The report redraws from what is committed, the model's figures
+    included."""
     from conftest import ROOT
     base = os.path.join(ROOT, "examples", "pile-compression", "results-aspect")
-    seeds = [os.path.join(base, f"r12-s{k}-t1e-5") for k in (1, 2, 3)]
-    for d in seeds:
+    dirs = [os.path.join(base, f"r{r_agg_r}-s{k}-t1e-5") for k in seeds]
+    r_agg = r_agg_r * P.r
+    for d in dirs:
         run = pile_run.PileRun(d, require_all=False)
         c = run.curve
-        h = c["L_z"] * c["phi"] / P.phi_agg / R_AGG
+        h = c["L_z"] * c["phi"] / P.phi_agg / r_agg
         np.testing.assert_allclose(h, 200 / 144 * 4 * np.pi / 3, rtol=1e-4)
-        assert pile_run.thin_pile_warning(run, R_AGG, P.phi_agg) is None
+        assert pile_run.thin_pile_warning(run, r_agg, P.phi_agg) is None
         assert run.tau() == pytest.approx(1e-5, rel=1e-4)
         assert c["phi"][-1] >= 0.66
         s = c["phi"] / P.phi_agg
         stage2 = (s >= 0.8) & (s <= 1.25)
         mean = 0.5 * (c["P_top"] + c["P_bottom"])
         # each output swings by ~6% between the walls; their means agree
-        # (no systematic difference: measured 0.4% and 0.002%)
+        # (no systematic difference: measured 0.4% and 0.002% at 12 r, 0.08% at 16 r)
         assert abs(np.mean((c["P_top"] - c["P_bottom"])[stage2])) < 0.02 * np.mean(mean[stage2])
     single = sorted(os.path.join(ROOT, "examples", "single-aggregate", "results", "tau1e-4",
-                                 f"r12-s{k}.csv") for k in range(1, 6))
-    drawn = pile_report.report(seeds[0], 12, str(tmp_path / "figs"), seeds=seeds[1:],
+                                 f"r{r_agg_r}-s{k}.csv") for k in range(1, 6))
+    drawn = pile_report.report(dirs[0], r_agg_r, str(tmp_path / "figs"), seeds=dirs[1:],
                                single=single)
     assert set(pile_report.FIGURES) | {"model_stages", "energy", "aggregate_force",
                                        "contact_stress", "rotation", "summary"} == set(drawn)
