@@ -150,6 +150,9 @@ pair_coeff * * {ice} ice
 compute chunk all chunk/atom molecule
 compute cont all agg/contact chunk {R} forces yes
 compute coord all agg/coordination
+# thermo invokes both at the run's step (LAMMPS 29Sep2021 refuses a
+# compute in a variable between runs otherwise)
+thermo_style custom step c_cont[1] c_cont[4] c_coord[1] c_coord[2]
 run 0
 print "VALUES $(c_cont[1]) $(c_cont[4]:%.17g) $(c_coord[1]:%.17g) $(c_coord[2]:%.17g)"
 """
