@@ -30,7 +30,8 @@ unfix walls
 change_box all z final $(zlo:%.17g) $(2*zhi-zlo:%.17g) units box
 write_restart {restart}.tall
 """
-MEASURE = """
+# the start of every deck that reads the fixture's restart files
+READ_SQUEEZED = """
 units si
 read_restart {restart}
 fix mol all property/atom mol ghost yes
@@ -38,7 +39,8 @@ comm_modify vel yes
 neighbor 2e-8 bin
 pair_style aggjkr
 pair_coeff * * {ice} ice
-{shift}
+"""
+MEASURE = READ_SQUEEZED + """{shift}
 compute chunk all chunk/atom molecule
 compute com all com/chunk chunk
 compute cont all agg/contact chunk {R} forces yes
@@ -138,16 +140,7 @@ def test_aggregate_forces_match_the_grain_forces_on_ranks_and_images(tmp_path, s
 # 2 ranks split in z: the upper rank owns no grain from the start (as
 # in.aggregate-forces on a restart file of a squeezed pile), so it has no
 # per-grain contact flags
-EMPTY_RANK = """
-units si
-processors {procs}
-read_restart {restart}
-fix mol all property/atom mol ghost yes
-comm_modify vel yes
-neighbor 2e-8 bin
-pair_style aggjkr
-pair_coeff * * {ice} ice
-compute chunk all chunk/atom molecule
+EMPTY_RANK = "processors {procs}\n" + READ_SQUEEZED + """compute chunk all chunk/atom molecule
 compute cont all agg/contact chunk {R} forces yes
 compute coord all agg/coordination
 # thermo invokes both at the run's step (LAMMPS 29Sep2021 refuses a
