@@ -36,14 +36,15 @@ printf "%10s %8s %6s %10s %10s %12s %12s\n" step phi ranks max/ave max_before Nl
 for f in $(ls "$run"/pile.restart.* | sort -t. -k3 -n); do
   step=${f##*.}
   for n in $ranks; do
+    set_launch "$n"
     w=$(mktemp -d)
-    (cd "$w" && OMP_NUM_THREADS=1 stdbuf -o0 mpirun --allow-run-as-root --oversubscribe -np "$n" \
+    (cd "$w" && OMP_NUM_THREADS=1 stdbuf -o0 "${launch[@]}" \
       "$lmp" -nocite -log log.lammps -in "$top/examples/pile-compression/in.pile-compression" \
       -var restart "$f" -var ragg "$ragg" -var steps "$steps" -var every 500 \
       -var balance_every 500 -var snapshots 100000000 -var phi_end 0.99 \
       -var potentials "$top/potentials" ${TAU:+-var tau "$TAU"} ${PROCS:+-var procs "$PROCS"} > screen.txt 2>&1) ||
       { tail -5 "$w/screen.txt"; exit 1; }
-    (cd "$w" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$n" "$lmp" \
+    (cd "$w" && OMP_NUM_THREADS=1 "${launch[@]}" "$lmp" \
       -nocite -log static.log -in "$static" -var restart "$f" > /dev/null 2>&1) || { tail -5 "$w/static.log"; exit 1; }
     st=$(awk '/^Nlocal:/ {printf "%.3f", $4 / $2}' "$w/static.log")
     awk -v step="$step" -v n="$n" -v tot="$w/totals.txt" -v cur="$w/compression.txt" -v st="$st" '

@@ -15,9 +15,10 @@ usage="usage: run.sh RUNDIR RAGG TAU \"STEP [STEP ...]\" [NP] [STEPS]"
 run=$(cd "${1:?$usage}" && pwd)
 ragg=${2:?$usage}; tau=${3:?$usage}; steps_at=${4:?$usage}; np=${5:-2}; nsteps=${6:-4000}
 bin=${AGGJKR_BIN:-$top/build/bin}
+. "$top/tools/launch.sh"; set_launch "$np"
 for at in $steps_at; do
   w=$(mktemp -d)
-  (cd "$w" && OMP_NUM_THREADS=1 stdbuf -o0 mpirun --allow-run-as-root --oversubscribe -np "$np" \
+  (cd "$w" && OMP_NUM_THREADS=1 stdbuf -o0 "${launch[@]}" \
     "$bin/lmp" -nocite -log log.lammps -in "$top/examples/pile-compression/in.pile-compression" \
     -var restart "$run/pile.restart.$at" -var ragg "$ragg" -var tau "$tau" -var phi_end 0.9 \
     -var every 1000 -var snapshots 100000000 -var steps "$nsteps" -var potentials "$top/potentials" \

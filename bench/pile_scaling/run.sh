@@ -17,6 +17,7 @@ ragg=${3:?r_agg in grain radii}
 steps=${4:-5000}
 layouts=${5:-"1x1 2x1 1x2 1x1"}
 lmp=${LMP:-$top/build/bin/lmp}
+. "$top/tools/launch.sh"
 case "$mode" in
   --restart) source_var=(-var restart "$file") ;;
   --data) source_var=(-var data "$file") ;;
@@ -27,9 +28,9 @@ for layout in $layouts; do
   np=${layout%x*}; nt=${layout#*x}
   sf=()
   [ "$nt" -gt 1 ] && sf=(-sf omp -pk omp "$nt")
+  set_launch "$np" --bind-to none
   w=$(mktemp -d)
-  (cd "$w" && OMP_NUM_THREADS=$nt stdbuf -o0 mpirun --allow-run-as-root --oversubscribe -np "$np" \
-    --bind-to none "$lmp" -nocite -log log.lammps "${sf[@]}" \
+  (cd "$w" && OMP_NUM_THREADS=$nt stdbuf -o0 "${launch[@]}" "$lmp" -nocite -log log.lammps "${sf[@]}" \
     -in "$top/examples/pile-compression/in.pile-compression" "${source_var[@]}" \
     -var ragg "$ragg" -var steps "$steps" -var every 1000 -var snapshots 100000000 \
     -var phi_end 0.99 -var potentials "$top/potentials" ${TAU:+-var tau "$TAU"} > screen.txt 2>&1) ||

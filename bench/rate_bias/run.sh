@@ -11,10 +11,7 @@ top=$(cd "$here/../.." && pwd)
 run=$(cd "${1:?usage: run.sh RUNDIR STEP RAGG TAU_RUN TAU PHI_END [NP]}" && pwd)
 step=$2; ragg=$3; tau_run=$4; tau=$5; phi_end=$6; np=${7:-2}
 w=$(mktemp -d)
-# one rank runs lmp itself: Open MPI binds a lone rank to core 0, so two
-# segments started side by side would share that core at half speed each
-launch=()
-[ "$np" -gt 1 ] && launch=(mpirun --allow-run-as-root -np "$np")
+. "$top/tools/launch.sh"; set_launch "$np"
 (cd "$w" && OMP_NUM_THREADS=1 stdbuf -o0 "${launch[@]}" "$top/build/bin/lmp" \
   -nocite -log log.lammps -in "$here/in.rate_bias" -var restart "$run/pile.restart.$step" \
   -var ragg "$ragg" -var tau_run "$tau_run" -var tau "$tau" -var phi_end "$phi_end" ${AGGJKR_DECK_VARS:-} \

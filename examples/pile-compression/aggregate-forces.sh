@@ -13,11 +13,7 @@ ragg=${2:?usage: aggregate-forces.sh RUNDIR RAGG TAU [NP]}
 tau=${3:?usage: aggregate-forces.sh RUNDIR RAGG TAU [NP]}
 np=${4:-1}
 bin=${AGGJKR_BIN:-$top/build/bin}
-launch=()
-if [ "$np" -gt 1 ]; then
-  launch=(mpirun -np "$np" --oversubscribe)
-  [ "$(id -u)" -eq 0 ] && launch+=(--allow-run-as-root)
-fi
+. "$top/tools/launch.sh"; set_launch "$np"
 cd "$run"
 for f in $(ls pile.restart.* | sort -t. -k3 -n); do
   step=${f##*.}

@@ -35,11 +35,7 @@ else
   start=(-var data pile.data)
   log=log.lammps
 fi
-launch=()
-if [ "$np" -gt 1 ]; then
-  launch=(mpirun -np "$np" --oversubscribe)
-  [ "$(id -u)" -eq 0 ] && launch+=(--allow-run-as-root)
-fi
+. "$top/tools/launch.sh"; set_launch "$np"
 SECONDS=0
 OMP_NUM_THREADS=1 stdbuf -o0 "${launch[@]}" "$bin/lmp" -in "$here/in.pile-compression" \
   "${start[@]}" -var ragg "$ragg" -var tau "$tau" -var phi_end "$phi_end" \

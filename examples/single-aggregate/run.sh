@@ -43,11 +43,7 @@ else
   start=(-var data "cpe$ragg.data")
   log=log.lammps
 fi
-launch=()
-if [ "$np" -gt 1 ]; then
-  launch=(mpirun -np "$np" --oversubscribe)
-  [ "$(id -u)" -eq 0 ] && launch+=(--allow-run-as-root)
-fi
+. "$top/tools/launch.sh"; set_launch "$np"
 OMP_NUM_THREADS=1 stdbuf -o0 "${launch[@]}" "$bin/lmp" -in "$here/in.single-aggregate" \
   "${start[@]}" -var ragg "$ragg" -var tau "$tau" -var tangential "$tangential" \
   -var potentials "$top/potentials" \
