@@ -327,6 +327,26 @@ def test_pile_compare_against_known_curves(tmp_path, capsys):
     assert out.exists()
 
 
+def test_pile_compare_of_two_settings_names_them_and_gives_the_asked_phi_str(tmp_path, capsys):
+    """--labels names the two runs in the table and the figure, --phi-str
+    sets the table's rows: one row per phi_str asked, each the ratio of the
+    known curves (2x), and a phi_str beyond the runs is said not reached."""
+    def stiffer(rows):
+        rows[:, 4:6] *= 2.0
+    first, second, rows, _ = make_pair(tmp_path, stiffer)
+    out = tmp_path / "kt.png"
+    assert main(["pile-compare", "--without", str(first), "--with", str(second),
+                 "--r-agg", str(R_AGG_R), "--out", str(out), "--labels", "soft", "stiff",
+                 "--phi-str", "0.5", "0.7", "9"]) == 0
+    text = capsys.readouterr().out
+    assert "soft -> stiff" in text and "| stiff / soft |" in text
+    rows_printed = [l for l in text.splitlines() if l.startswith("| ") and l[2].isdigit()]
+    assert [l.split("|")[1].strip() for l in rows_printed] == ["0.5", "0.7", "9"]
+    assert [l.split("|")[3].strip() for l in rows_printed[:2]] == ["2", "2"]
+    assert "not reached by both" in rows_printed[2]
+    assert "nan" not in text and out.exists()
+
+
 def test_pile_compare_refuses_runs_of_different_squeezes(tmp_path, capsys):
     def faster(rows):
         rows[:, 1] *= 0.5           # the same L_z in half the time: tau / 2

@@ -14,6 +14,7 @@ from ..io.pile_run import PileRun, first_crossing, mean_pressure, rotation_drop,
 from ..io.readers import FormatError
 from ..physics import model
 from . import plots
+from .text import found
 
 PHI_STR_POINTS = (0.3, 0.45, 0.6, 0.8, 1.0, 1.2)
 # the rate table also resolves stage 1, where the rate matters most
@@ -21,6 +22,8 @@ RATE_PHI_STR_POINTS = (0.2, 0.3, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8, 1.0, 1.2)
 # the squeezes must agree this well for the runs to be compared (tau from
 # L_z(t), dt from the rows' time and step)
 SAME_SQUEEZE = 0.01
+# what the two runs of pile-compare are, unless --labels says otherwise
+FRICTION_LABELS = ("frictionless", "tangential wada")
 
 
 def _timestep(run):
@@ -109,21 +112,22 @@ def rate_table(runs, r_agg, phi_str_points=RATE_PHI_STR_POINTS):
                      f"{s1:.3g} | {s2:.3g} | {za:.3g} -> {zb:.3g} | "
                      f"{da / p.r:.3g} -> {db / p.r:.3g} |")
     z4 = _z_str_reaches_4(runs)
-    lines += ["", f"<Z_str> first reaches 4 at phi_str = {z4[0]:.3f} (fast) -> {z4[1]:.3f} (slow)",
+    lines += ["", f"<Z_str> first reaches 4 at phi_str = {found(z4[0])} (fast) -> "
+              f"{found(z4[1])} (slow)",
               f"phi reached: {runs[0].curve['phi'][-1]:.4f} and {runs[1].curve['phi'][-1]:.4f}"]
     return lines
 
 
-def table(runs, r_agg, phi_str_points=PHI_STR_POINTS):
-    """Markdown lines: the two runs at each phi_str, and where <Z_str>
-    reaches 4 and V_rot,RMS falls fastest in each."""
+def table(runs, r_agg, phi_str_points=PHI_STR_POINTS, labels=FRICTION_LABELS):
+    """Markdown lines: the two runs at each phi_str (first -> second), and
+    where <Z_str> reaches 4 and V_rot,RMS falls fastest in each."""
     p = model.DEFAULT
     a, b = (_window_means(run, phi_str_points) for run in runs)
     lines = [f"r_agg = {r_agg / p.r:.0f} r, tau = {runs[0].tau():.4g} s and {runs[1].tau():.4g} s "
              f"(from L_z(t)), dt = {_timestep(runs[0]):.3g} s and {_timestep(runs[1]):.3g} s; "
-             "without -> with friction, means over the rows within +-5% of each phi_str "
+             f"{labels[0]} -> {labels[1]}, means over the rows within +-5% of each phi_str "
              "(P: of P_top and P_bottom)", "",
-             "| phi_str | P (Pa) | with / without | model P at phi_str (Pa) | <Z_str> "
+             f"| phi_str | P (Pa) | {labels[1]} / {labels[0]} | model P at phi_str (Pa) | <Z_str> "
              "| <delta_agg>/r | <Z> |",
              "|---|---|---|---|---|---|---|"]
     for s0 in phi_str_points:
@@ -139,13 +143,13 @@ def table(runs, r_agg, phi_str_points=PHI_STR_POINTS):
     s = [run.curve["phi"] / p.phi_agg for run in runs]
     z4 = _z_str_reaches_4(runs)
     drop = [rotation_drop(si, run.curve["V_rot"]) for si, run in zip(s, runs)]
-    lines += ["", f"<Z_str> first reaches 4 at phi_str = {z4[0]:.3f} -> {z4[1]:.3f}",
-              f"V_rot,RMS falls fastest at phi_str = {drop[0]:.3f} -> {drop[1]:.3f}",
+    lines += ["", f"<Z_str> first reaches 4 at phi_str = {found(z4[0])} -> {found(z4[1])}",
+              f"V_rot,RMS falls fastest at phi_str = {found(drop[0])} -> {found(drop[1])}",
               f"phi reached: {runs[0].curve['phi'][-1]:.4f} and {runs[1].curve['phi'][-1]:.4f}"]
     return lines
 
 
-def figure(out, runs, r_agg, labels=("frictionless", "tangential wada")):
+def figure(out, runs, r_agg, labels=FRICTION_LABELS):
     p = model.DEFAULT
     fig, axes = plt.subplots(2, 2, figsize=(9, 6.6))
     ax = axes[0, 0]
@@ -183,15 +187,15 @@ def figure(out, runs, r_agg, labels=("frictionless", "tangential wada")):
     if len(rot):
         axes[1, 1].set_ylim(np.percentile(rot, 1) / 3, rot.max() * 3)
     fig.suptitle(f"pile of r_agg = {r_agg / p.r:.0f} r aggregates, tau = {runs[0].tau():.3g} s: "
-                 "without and with friction", fontsize=10)
+                 f"{labels[0]} and {labels[1]}", fontsize=10)
     return plots.finish(fig, out, dpi=110)
 
 
 def _pile_compare(a):
     runs = load(a.without, a.with_)
     r_agg = a.r_agg * model.DEFAULT.r
-    print("\n".join(table(runs, r_agg)))
-    print(f"wrote {figure(a.out, runs, r_agg)}")
+    print("\n".join(table(runs, r_agg, a.phi_str, a.labels)))
+    print(f"wrote {figure(a.out, runs, r_agg, a.labels)}")
 
 
 def _pile_rate(a):
@@ -204,11 +208,16 @@ def _pile_rate(a):
 
 def register(sub):
     s = sub.add_parser("pile-compare", help="two pile runs of the same squeeze without and with "
-                       "friction: pressure, <Z_str>, <delta_agg> and V_rot,RMS, and a table")
-    s.add_argument("--without", required=True)
-    s.add_argument("--with", dest="with_", required=True)
+                       "friction (or with two settings of one deck, --labels): pressure, "
+                       "<Z_str>, <delta_agg> and V_rot,RMS, and a table")
+    s.add_argument("--without", required=True, help="the first run's directory")
+    s.add_argument("--with", dest="with_", required=True, help="the second run's directory")
     s.add_argument("--r-agg", type=float, required=True, help="in grain radii")
     s.add_argument("--out", required=True)
+    s.add_argument("--labels", nargs=2, default=FRICTION_LABELS, metavar=("FIRST", "SECOND"),
+                   help="what the two runs are (default: frictionless, tangential wada)")
+    s.add_argument("--phi-str", nargs="+", type=float, default=PHI_STR_POINTS,
+                   help="the table's phi_str (default: the pile report's)")
     s.set_defaults(run=_pile_compare)
     s = sub.add_parser("pile-rate", help="one pile squeezed at two taus: pressure, <Z_str>, "
                        "<delta_agg> and V_rot,RMS, and a table of the fast run's rate bias")

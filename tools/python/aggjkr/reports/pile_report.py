@@ -21,6 +21,7 @@ from ..io.pile_run import (PileRun, first_crossing, mean_pressure, nearest,
                            pressure_table, read_snapshot, rotation_drop, thin_pile_warning)
 from ..physics import model
 from . import pile_model, plots
+from .text import found
 
 # phi of the paper's snapshot figures (Figs. 2, 5: initial, 0.160, 0.292,
 # 0.532) and of its phi_sect(z) figure (Fig. 6); phi_str of its delta_agg
@@ -32,12 +33,6 @@ ANGLE_PHI_STR = (0.3, 0.45, 0.6, 0.9)
 
 FIGURES = ("pressure", "Z_str", "delta_agg", "delta_agg_cdf", "angles", "velocities", "Z",
            "phi_sect", "cross_sections", "snapshots")
-
-
-def _found(value, fmt=".3f", missing="not reached in this run"):
-    """A measured phi_str or ratio, or what a run too short to have it lacks
-    (never a bare nan in the summary)."""
-    return format(value, fmt) if np.isfinite(value) else missing
 
 
 def _save(fig, path):
@@ -275,9 +270,9 @@ def summary(run, r_agg, p):
         else:
             lines.append(f"| {s0:g} | {pt:.4g} | {pb:.4g} | {pm:.4g} | {st} | {ratio:.3g} |")
     z4 = first_crossing(s, c["Z_str"], 4.0)
-    lines += ["", f"<Z_str> first reaches 4 at phi_str = {_found(z4)} "
+    lines += ["", f"<Z_str> first reaches 4 at phi_str = {found(z4)} "
               f"(the paper's law (6/0.64) phi_str gives 0.427)",
-              f"V_rot,RMS falls fastest at phi_str = {_found(rotation_drop(s, c['V_rot']))} "
+              f"V_rot,RMS falls fastest at phi_str = {found(rotation_drop(s, c['V_rot']))} "
               "(paper: 0.55 at 32 r, 0.48 at 64 r)"]
     pdyn = model.P_dyn(c["phi"], run.v_wall(), p)
     P = mean_pressure(run)
@@ -287,7 +282,7 @@ def summary(run, r_agg, p):
     ratio = pdyn[above] / np.where(P[above] > 0, P[above], np.nan)
     worst = float(np.nanmax(ratio)) if np.isfinite(ratio).any() else float("nan")
     lines.append("P_dyn / measured P (running mean) above phi_str = 0.3: at most "
-                 f"{_found(worst, '.3g', 'nothing (no such row)')} where P > 0 ({int(np.sum(P[above] <= 0))} rows with P <= 0); "
+                 f"{found(worst, '.3g', 'nothing (no such row)')} where P > 0 ({int(np.sum(P[above] <= 0))} rows with P <= 0); "
                  + ("below 10% throughout" if not over.any() else
                     f"above 10% at {over.sum()} of {above.sum()} rows (largest phi_str "
                     f"{s[over].max():.3f})"))
