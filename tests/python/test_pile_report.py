@@ -164,6 +164,48 @@ def test_report_writes_every_figure_and_table(tmp_path):
     assert min(abs(np.array(chosen) - 0.292)) < 0.02
 
 
+def test_stage1_table_gives_the_block_standard_error(tmp_path):
+    """A pressure of +D in the lower half of four stage-1 windows and -D in
+    the upper half: the mean
+    over the window is about 0, the six blocks' means are +D, +D, +D, -D, -D,
+    -D (the window is symmetric, the blocks contiguous), so the standard
+    error is D sqrt(6/5) / sqrt(6) = D / sqrt(5), P is under two of them and
+    the summary gives P / P_S1 as the bound 2 se / P_S1. A run stopped at
+    phi_str 0.52 has no row near 0.55 or 0.6 and says so."""
+    D = 900.0
+    rows = curve_rows(n=6000)
+    s = rows[:, 3] / P.phi_agg
+    apart = (0.3, 0.4, 0.5, 0.6)            # windows that do not overlap
+    for s0 in apart:
+        near = np.abs(s - s0) <= 0.05 * s0
+        # rows are uniform in log phi: split the window at its middle in log
+        rows[near, 4] = rows[near, 5] = np.where(s[near] < s0 * np.sqrt(0.95 * 1.05), D, -D)
+    make_run(tmp_path, rows)
+    run = pile_run.PileRun(str(tmp_path))
+    assert [t[0] for t in pile_report.stage1_table(run, R_AGG, P)] == list(
+        pile_report.STAGE1_PHI_STR)
+    table = pile_report.stage1_table(run, R_AGG, P, phi_str_points=apart)
+    for s0, mean, se, dyn, s1 in table:
+        assert abs(mean) < 0.02 * D
+        assert se == pytest.approx(D / np.sqrt(5), rel=0.03)
+        sel = np.abs(s - s0) <= 0.05 * s0
+        assert dyn == pytest.approx(np.mean(model.P_dyn(rows[sel, 3], run.v_wall()[sel])), rel=1e-9)
+        # P_S1 of the paper's law at 12 r, from its definition
+        x = (s0 - P.phi_min) / (P.phi_max - s0)
+        assert s1 == pytest.approx(model.P_mid(R_AGG, P) * x ** (1 + 1 / P.n), rel=1e-12)
+    text = "\n".join(pile_report.summary(run, R_AGG, P))
+    row = [l for l in text.splitlines() if l.startswith("| 0.4 | ")][-1]
+    bound = (table[1][1] + 2 * table[1][2]) / table[1][4]
+    assert row.endswith(f"| < {bound:.2g} |")
+    short = tmp_path / "short"
+    short.mkdir()
+    make_run(short, curve_rows(n=3000, phi_end=0.26))
+    text = "\n".join(pile_report.summary(pile_run.PileRun(str(short)), R_AGG, P))
+    assert [l for l in text.splitlines() if l.startswith("| 0.55 | not reached in this run |")]
+    assert [l for l in text.splitlines() if l.startswith("| 0.6 | not reached in this run |")]
+    assert "nan" not in text
+
+
 def test_a_run_stopped_in_stage_1_reports_what_it_has_not_reached(tmp_path):
     """A run read before it gets far (a job still going, or one that stopped
     at phi_str 0.24): what needs later rows reads 'not reached', never nan."""

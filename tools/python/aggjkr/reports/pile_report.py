@@ -18,7 +18,8 @@ from matplotlib.collections import PatchCollection
 from matplotlib.patches import Circle
 
 from ..io.pile_run import (PileRun, first_crossing, mean_pressure, nearest,
-                           pressure_table, read_snapshot, rotation_drop, thin_pile_warning)
+                           pressure_table, read_snapshot, rotation_drop, rows_near,
+                           thin_pile_warning)
 from ..physics import model
 from . import pile_model, plots
 from .text import found
@@ -247,6 +248,56 @@ def fig_snapshots(run, p, path):
     return _save(fig, path)
 
 
+# stage 1's phi_str: where a slow squeeze bears load above P_dyn and S1
+# diverges; the pressure there is small against its scatter, so each mean
+# carries the standard error of STAGE1_BLOCKS contiguous blocks of its rows
+# (rows a few hundred steps apart are correlated; blocks of ten or more are
+# nearly independent)
+STAGE1_PHI_STR = (0.3, 0.4, 0.45, 0.5, 0.55, 0.6)
+STAGE1_BLOCKS = 6
+
+
+def stage1_table(run, r_agg, p, phi_str_points=STAGE1_PHI_STR, blocks=STAGE1_BLOCKS):
+    """[(phi_str, P, standard error, P_dyn, P_S1)]: the mean wall pressure of
+    the rows within +-5% of each phi_str, the standard error of the means of
+    `blocks` contiguous blocks of those rows, the run's own P_dyn there and
+    the paper's P_S1; nan where the run has fewer rows than blocks."""
+    c = run.curve
+    s = c["phi"] / p.phi_agg
+    P = 0.5 * (c["P_top"] + c["P_bottom"])
+    P_dyn = model.P_dyn(c["phi"], run.v_wall(), p)
+    out = []
+    for s0 in phi_str_points:
+        sel = rows_near(s, s0)
+        s1 = float(model.P_S1(np.array([s0]), r_agg, p)[0])
+        if sel.sum() < blocks:
+            out.append((s0, np.nan, np.nan, np.nan, s1))
+            continue
+        means = np.array([b.mean() for b in np.array_split(P[sel], blocks)])
+        out.append((s0, float(P[sel].mean()), float(means.std(ddof=1) / np.sqrt(blocks)),
+                    float(P_dyn[sel].mean()), s1))
+    return out
+
+
+def _pa(x):
+    """A pressure in Pa: whole pascals below 1e5, else three digits."""
+    return f"{x:.0f}" if abs(x) < 1e5 else f"{x:.3g}"
+
+
+def _stage1_lines(run, r_agg, p):
+    lines = ["", f"Stage 1: mean P ± the standard error of {STAGE1_BLOCKS} blocks of the rows "
+             "within +-5% of each phi_str; where P is under two standard errors, "
+             "P / P_S1 is given as a bound ((P + 2 se) / P_S1)", "",
+             "| phi_str | P (Pa) | P_dyn (Pa) | P_S1 (Pa) | P / P_S1 |", "|---|---|---|---|---|"]
+    for s0, P, se, dyn, s1 in stage1_table(run, r_agg, p):
+        if np.isnan(P):
+            lines.append(f"| {s0:g} | not reached in this run | | {_pa(s1)} | |")
+            continue
+        ratio = f"< {(P + 2 * se) / s1:.2g}" if P < 2 * se else f"{P / s1:.2g}"
+        lines.append(f"| {s0:g} | {_pa(P)} ± {_pa(se)} | {_pa(dyn)} | {_pa(s1)} | {ratio} |")
+    return lines
+
+
 def summary(run, r_agg, p):
     """The numbers of the report as markdown lines."""
     c = run.curve
@@ -286,6 +337,7 @@ def summary(run, r_agg, p):
                  + ("below 10% throughout" if not over.any() else
                     f"above 10% at {over.sum()} of {above.sum()} rows (largest phi_str "
                     f"{s[over].max():.3f})"))
+    lines += _stage1_lines(run, r_agg, p)
     # (a run on one rank has no imbalance to report: fix balance gives 0)
     if (run.totals is not None and len(run.totals["imbalance_before"])
             and np.max(run.totals["imbalance_before"]) > 0):
