@@ -432,6 +432,7 @@ def test_pile_rate_gives_the_fast_runs_bias(tmp_path, capsys):
         assert dyn_fast == pytest.approx(np.mean(0.5 * P.rho * rows[sel, 3] * v ** 2), rel=2e-3)
         checked += 1
     assert checked == 2 and out.exists()
+    assert "nan" not in text            # S1 beyond phi_max is said to have ended
     # refused: the slow run given as --fast; and two different piles
     assert main(["pile-rate", "--fast", str(slow), "--slow", str(fast), "--r-agg", str(R_AGG_R),
                  "--out", str(tmp_path / "x.png")]) == 1

@@ -109,7 +109,8 @@ def rate_table(runs, r_agg, phi_str_points=RATE_PHI_STR_POINTS):
         ratio = f"{pb / pa:.3g}" if pa > 0 and pb > 0 else "-"
         lines.append(f"| {s0:g} | {pa:.4g} -> {pb:.4g} | {ratio} | "
                      f"{dyn_a:.3g}, {dyn_b:.3g} | "
-                     f"{s1:.3g} | {s2:.3g} | {za:.3g} -> {zb:.3g} | "
+                     f"{found(s1, '.3g', f'- (S1 ends at phi_str {p.phi_max:g})')} | {s2:.3g} | "
+                     f"{za:.3g} -> {zb:.3g} | "
                      f"{da / p.r:.3g} -> {db / p.r:.3g} |")
     z4 = _z_str_reaches_4(runs)
     lines += ["", f"<Z_str> first reaches 4 at phi_str = {found(z4[0])} (fast) -> "
