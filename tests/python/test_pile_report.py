@@ -206,6 +206,17 @@ def test_stage1_table_gives_the_block_standard_error(tmp_path):
     assert "nan" not in text
 
 
+def test_rotation_drop_is_not_placed_at_the_end_of_a_run():
+    """log V_rot falling fastest at phi_str 0.5 is found there; a run that
+    stops while V_rot still falls ever faster has no steepest point, and
+    rotation_drop says so (nan) instead of giving the run's last phi_str."""
+    s = np.linspace(0.2, 1.3, 2000)
+    v = 10.0 ** (-np.tanh((s - 0.5) / 0.03))
+    assert pile_run.rotation_drop(s, v) == pytest.approx(0.5, abs=0.005)
+    cut = s <= 0.45
+    assert np.isnan(pile_run.rotation_drop(s[cut], v[cut]))
+
+
 def test_a_run_stopped_in_stage_1_reports_what_it_has_not_reached(tmp_path):
     """A run read before it gets far (a job still going, or one that stopped
     at phi_str 0.24): what needs later rows reads 'not reached', never nan."""

@@ -350,7 +350,8 @@ def first_crossing(x, y, level):
 def rotation_drop(phi_str, V_rot, window=0.05, start=0.3):
     """phi_str where V_rot,RMS falls fastest: the most negative slope of
     log V_rot against phi_str after a running mean over +-window, looked for
-    above phi_str = start (below it the pile is still settling in)."""
+    above phi_str = start (below it the pile is still settling in); nan if
+    that is the last phi_str the rows resolve."""
     s, v = np.asarray(phi_str), np.asarray(V_rot)
     ok = (v > 0) & np.isfinite(v)
     s, lv = s[ok], np.log(v[ok])
@@ -359,4 +360,9 @@ def rotation_drop(phi_str, V_rot, window=0.05, start=0.3):
         return float("nan")
     smooth = np.array([lv[np.abs(s - g) <= window].mean() for g in grid])
     slope = np.gradient(smooth, grid)
-    return float(grid[int(np.argmin(slope))])
+    k = int(np.argmin(slope))
+    # steepest at the end of the rows: the fall goes on past a run that
+    # stopped in it, so where it is steepest is not known
+    if k == len(grid) - 1:
+        return float("nan")
+    return float(grid[k])
