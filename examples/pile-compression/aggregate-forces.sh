@@ -15,7 +15,13 @@ np=${4:-1}
 bin=${AGGJKR_BIN:-$top/build/bin}
 . "$top/tools/launch.sh"; set_launch "$np"
 cd "$run"
-for f in $(ls pile.restart.* | sort -t. -k3 -n); do
+files=$(ls pile.restart.* 2>/dev/null | sort -t. -k3 -n || true)
+if [ -z "$files" ]; then
+  echo "aggregate-forces.sh: no pile.restart.STEP in $run: the forces are measured on the" \
+    "restart files of a run of in.pile-compression (examples/pile-compression/run.sh)" >&2
+  exit 1
+fi
+for f in $files; do
   step=${f##*.}
   if [ -e forces.txt ] && awk -v s="$step" '$1 == s {found = 1} END {exit !found}' forces.txt; then
     continue

@@ -225,3 +225,16 @@ def test_rigid_body_rotation():
     assert a[1, 2] == pytest.approx(0.0, abs=1e-6 * a[1, 1])
     assert v[3] == pytest.approx(np.sqrt((a[0, 2] ** 2 + a[1, 2] ** 2) / 2), rel=1e-12)
     lmp.close()
+
+
+def test_aggregate_forces_sh_needs_the_runs_restart_files(tmp_path):
+    """aggregate-forces.sh on a directory without pile.restart.STEP files
+    stops with an error that says what it measures on, instead of writing
+    nothing and exiting 0."""
+    import subprocess
+    from conftest import ROOT
+    script = os.path.join(ROOT, "examples", "pile-compression", "aggregate-forces.sh")
+    res = subprocess.run([script, str(tmp_path), "12", "1e-5"], capture_output=True, text=True)
+    assert res.returncode == 1
+    assert "no pile.restart.STEP" in res.stderr and "run.sh" in res.stderr
+    assert not (tmp_path / "forces.txt").exists()
