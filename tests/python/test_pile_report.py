@@ -229,6 +229,10 @@ def test_a_run_stopped_in_stage_1_reports_what_it_has_not_reached(tmp_path):
     assert "nan" not in text
     assert "<Z_str> first reaches 4 at phi_str = not reached in this run" in text
     assert "V_rot,RMS falls fastest at phi_str = not reached in this run" in text
+    # nor a claim about rows it does not have, nor a bare dash for a number
+    assert "P_dyn / measured P above phi_str = 0.3: not reached in this run" in text
+    assert "below 10% throughout" not in text
+    assert "<Z_str> first reaches 4: not reached in this run" in text
 
 
 def test_repeated_rows_kept_once(tmp_path):

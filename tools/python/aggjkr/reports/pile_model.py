@@ -192,9 +192,14 @@ def summary(runs, law):
                                            if np.isfinite(s23) else "")]
     z4 = [first_crossing(run.curve["phi"] / p.phi_agg, run.curve["Z_str"], 4.0) for run in runs]
     m, sd, n = single_aggregate.mean_sd(z4)
-    lines.append(f"<Z_str> first reaches 4 at phi_str = {_g(m)}"
-                 + (f" ± {_g(sd, 2)}" if np.isfinite(sd) else "")
-                 + f" ({', '.join(_g(z) for z in z4)}; the paper's law (6/0.64) phi_str: 0.427)")
+    if np.isfinite(z4).any():
+        lines.append(f"<Z_str> first reaches 4 at phi_str = {_g(m)}"
+                     + (f" ± {_g(sd, 2)}" if np.isfinite(sd) else "")
+                     + f" ({', '.join(_g(z) for z in z4)}; the paper's law (6/0.64) phi_str: "
+                     "0.427)")
+    else:
+        lines.append("<Z_str> first reaches 4: not reached in this run (the paper's law "
+                     "(6/0.64) phi_str: 0.427)")
     c = implied_constants(runs, law)
     if "c2" in c:
         lines.append(f"c2 implied by phi_str {STAGE2_WINDOW[0]}-{STAGE2_WINDOW[1]}: "

@@ -332,11 +332,15 @@ def summary(run, r_agg, p):
     # rows where the running mean is not positive count as P_dyn above it
     ratio = pdyn[above] / np.where(P[above] > 0, P[above], np.nan)
     worst = float(np.nanmax(ratio)) if np.isfinite(ratio).any() else float("nan")
-    lines.append("P_dyn / measured P (running mean) above phi_str = 0.3: at most "
-                 f"{found(worst, '.3g', 'nothing (no such row)')} where P > 0 ({int(np.sum(P[above] <= 0))} rows with P <= 0); "
-                 + ("below 10% throughout" if not over.any() else
-                    f"above 10% at {over.sum()} of {above.sum()} rows (largest phi_str "
-                    f"{s[over].max():.3f})"))
+    if not above.any():
+        lines.append("P_dyn / measured P above phi_str = 0.3: not reached in this run")
+    else:
+        lines.append("P_dyn / measured P (running mean) above phi_str = 0.3: at most "
+                     f"{found(worst, '.3g', 'nothing (no row with P > 0)')} where P > 0 "
+                     f"({int(np.sum(P[above] <= 0))} rows with P <= 0); "
+                     + ("below 10% throughout" if not over.any() else
+                        f"above 10% at {over.sum()} of {above.sum()} rows (largest phi_str "
+                        f"{s[over].max():.3f})"))
     lines += _stage1_lines(run, r_agg, p)
     # (a run on one rank has no imbalance to report: fix balance gives 0)
     if (run.totals is not None and len(run.totals["imbalance_before"])
