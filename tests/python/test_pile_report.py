@@ -171,7 +171,7 @@ def test_stage1_table_gives_the_block_standard_error(tmp_path):
     -D (the window is symmetric, the blocks contiguous), so the standard
     error is D sqrt(6/5) / sqrt(6) = D / sqrt(5), P is under two of them and
     the summary gives P / P_S1 as the bound 2 se / P_S1. A run stopped at
-    phi_str 0.52 has no row near 0.55 or 0.6 and says so."""
+    phi_str 0.52 has not passed the windows of 0.5, 0.55 and 0.6 and says so."""
     D = 900.0
     rows = curve_rows(n=6000)
     s = rows[:, 3] / P.phi_agg
@@ -201,6 +201,9 @@ def test_stage1_table_gives_the_block_standard_error(tmp_path):
     short.mkdir()
     make_run(short, curve_rows(n=3000, phi_end=0.26))
     text = "\n".join(pile_report.summary(pile_run.PileRun(str(short)), R_AGG, P))
+    # phi_str 0.52 lies inside the window of 0.5 (0.475-0.525): part of it
+    # only, so no mean is given there either
+    assert [l for l in text.splitlines() if l.startswith("| 0.5 | not reached in this run |")]
     assert [l for l in text.splitlines() if l.startswith("| 0.55 | not reached in this run |")]
     assert [l for l in text.splitlines() if l.startswith("| 0.6 | not reached in this run |")]
     assert "nan" not in text

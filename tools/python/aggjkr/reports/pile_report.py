@@ -255,22 +255,24 @@ def fig_snapshots(run, p, path):
 # nearly independent)
 STAGE1_PHI_STR = (0.3, 0.4, 0.45, 0.5, 0.55, 0.6)
 STAGE1_BLOCKS = 6
+STAGE1_WINDOW = 0.05        # the rows within +-5% of each phi_str
 
 
 def stage1_table(run, r_agg, p, phi_str_points=STAGE1_PHI_STR, blocks=STAGE1_BLOCKS):
     """[(phi_str, P, standard error, P_dyn, P_S1)]: the mean wall pressure of
     the rows within +-5% of each phi_str, the standard error of the means of
     `blocks` contiguous blocks of those rows, the run's own P_dyn there and
-    the paper's P_S1; nan where the run has fewer rows than blocks."""
+    the paper's P_S1; nan where the run has not passed the window yet (a
+    job still going: its mean over part of the window would be biased)."""
     c = run.curve
     s = c["phi"] / p.phi_agg
     P = 0.5 * (c["P_top"] + c["P_bottom"])
     P_dyn = model.P_dyn(c["phi"], run.v_wall(), p)
     out = []
     for s0 in phi_str_points:
-        sel = rows_near(s, s0)
+        sel = rows_near(s, s0, STAGE1_WINDOW)
         s1 = float(model.P_S1(np.array([s0]), r_agg, p)[0])
-        if sel.sum() < blocks:
+        if sel.sum() < blocks or s.max() < (1 + STAGE1_WINDOW) * s0:
             out.append((s0, np.nan, np.nan, np.nan, s1))
             continue
         means = np.array([b.mean() for b in np.array_split(P[sel], blocks)])
