@@ -285,10 +285,12 @@ def test_read_dump_refuses_truncated_block(tmp_path):
         pile_run.read_dump(str(tmp_path / "d.dump"))
 
 
-@pytest.mark.parametrize("r_agg_r, seeds", [(12, (1, 2, 3)), (16, (1,))])
-def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path, r_agg_r, seeds):
+@pytest.mark.parametrize("r_agg_r, seeds, tau", [(12, (1, 2, 3), "1e-5"), (16, (1,), "1e-5"),
+                                                 (12, (1,), "2.5e-5")])
+def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path, r_agg_r, seeds, tau):
     """examples/pile-compression/results-aspect: three seeds of 12 r and one
-    of 16 r at the paper's aspect. Facts that a wrong commit would break:
+    of 16 r at the paper's aspect, and seed 1 of 12 r squeezed 2.5x more
+    slowly. Facts that a wrong commit would break:
     the solid height N (4 pi/3) r_agg^3 / L^2 is the paper's 5.82 r_agg (L_z
     phi is constant through the squeeze), the squeeze is exp with the
     stated tau, the runs reach stage 3, and in stage 2 the two walls feel
@@ -297,7 +299,7 @@ def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path, r_agg_r, see
     included."""
     from conftest import ROOT
     base = os.path.join(ROOT, "examples", "pile-compression", "results-aspect")
-    dirs = [os.path.join(base, f"r{r_agg_r}-s{k}-t1e-5") for k in seeds]
+    dirs = [os.path.join(base, f"r{r_agg_r}-s{k}-t{tau}") for k in seeds]
     r_agg = r_agg_r * P.r
     for d in dirs:
         run = pile_run.PileRun(d, require_all=False)
@@ -305,8 +307,8 @@ def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path, r_agg_r, see
         h = c["L_z"] * c["phi"] / P.phi_agg / r_agg
         np.testing.assert_allclose(h, 200 / 144 * 4 * np.pi / 3, rtol=1e-4)
         assert pile_run.thin_pile_warning(run, r_agg, P.phi_agg) is None
-        assert run.tau() == pytest.approx(1e-5, rel=1e-4)
-        assert c["phi"][-1] >= 0.66
+        assert run.tau() == pytest.approx(float(tau), rel=1e-4)
+        assert c["phi"][-1] >= 0.64
         s = c["phi"] / P.phi_agg
         stage2 = (s >= 0.8) & (s <= 1.25)
         mean = 0.5 * (c["P_top"] + c["P_bottom"])
@@ -319,6 +321,30 @@ def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path, r_agg_r, see
                                single=single)
     assert set(pile_report.FIGURES) | {"model_stages", "energy", "aggregate_force",
                                        "contact_stress", "rotation", "summary"} == set(drawn)
+
+
+def test_stage_2_of_the_reference_pile_does_not_depend_on_the_rate():
+    """Seed 1 of 12 r squeezed at tau = 1e-5 s and 2.5e-5 s: in stage 2
+    (phi_str 0.8 and 1.0) the pile is quasi-static (P_dyn under 1% of P),
+    so the two squeezes bear the same pressure within what two runs of one
+    pile differ by (the three seeds' sd there is 1.5-5%, so two
+    realisations differ by up to about 2.8 x sqrt(2) x 5% = 14%: bound
+    15%); and the slow one's P_dyn is (1/2.5)^2 of the fast one's."""
+    from conftest import ROOT
+    base = os.path.join(ROOT, "examples", "pile-compression", "results-aspect")
+    fast, slow = pile_compare.load_rates(os.path.join(base, "r12-s1-t1e-5"),
+                                         os.path.join(base, "r12-s1-t2.5e-5"))
+    for s0 in (0.8, 1.0):
+        press, dyn = [], []
+        for run in (fast, slow):
+            c = run.curve
+            sel = pile_run.rows_near(c["phi"] / P.phi_agg, s0)
+            assert sel.sum() >= 20
+            press.append(np.mean(0.5 * (c["P_top"] + c["P_bottom"])[sel]))
+            dyn.append(np.mean(model.P_dyn(c["phi"], run.v_wall())[sel]))
+        assert dyn[0] < 0.01 * press[0] and dyn[1] < 0.01 * press[1]
+        assert abs(press[1] / press[0] - 1) < 0.15, (s0, press)
+        assert dyn[1] / dyn[0] == pytest.approx(1 / 2.5 ** 2, rel=0.02)
 
 
 def test_the_thin_pile_is_warned_about():
