@@ -299,10 +299,16 @@ def running_mean(phi, values, rel=0.05):
     return out
 
 
+def wall_pressure(run):
+    """Row by row, the mean of the two walls' pressures, P_top and P_bottom:
+    the pressure every report averages."""
+    c = run.curve
+    return 0.5 * (c["P_top"] + c["P_bottom"])
+
+
 def mean_pressure(run):
     """Running mean (+-5% in phi) of the mean of P_top and P_bottom."""
-    c = run.curve
-    return running_mean(c["phi"], 0.5 * (c["P_top"] + c["P_bottom"]))
+    return running_mean(run.curve["phi"], wall_pressure(run))
 
 
 def rows_near(phi_str, s0, rel=0.05):

@@ -10,7 +10,8 @@ pile report.
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..io.pile_run import PileRun, first_crossing, mean_pressure, rotation_drop, rows_near
+from ..io.pile_run import (PileRun, first_crossing, mean_pressure, rotation_drop, rows_near,
+                           wall_pressure)
 from ..io.readers import FormatError
 from ..physics import model
 from . import plots
@@ -50,7 +51,7 @@ def _window_means(run, phi_str_points, rel=0.05):
     run's own wall speed), nan if not reached."""
     c = run.curve
     s = c["phi"] / model.DEFAULT.phi_agg
-    P = 0.5 * (c["P_top"] + c["P_bottom"])
+    P = wall_pressure(run)
     P_dyn = model.P_dyn(c["phi"], run.v_wall())
     out = {}
     for s0 in phi_str_points:

@@ -12,7 +12,7 @@ import os
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..io.pile_run import first_crossing, rows_near
+from ..io.pile_run import first_crossing, rows_near, wall_pressure
 from ..physics import fit, model
 from . import plots, single_aggregate
 
@@ -53,11 +53,6 @@ class ForceLaw:
                 f"{model.k_agg(self.r_agg):.3g} N/m, {model.F_max(self.r_agg) * 1e6:.3g} uN)")
 
 
-def _measured(run):
-    c = run.curve
-    return 0.5 * (c["P_top"] + c["P_bottom"])
-
-
 def _totals_on_curve(run, p):
     """totals.txt's steps placed on the compression curve: phi_str and the
     volume between the walls at each."""
@@ -89,7 +84,7 @@ def comparison(runs, law, params=None):
                 continue
             c = run.curve
             s = c["phi"][sel] / p.phi_agg
-            meas.append(float(np.mean(_measured(run)[sel])))
+            meas.append(float(np.mean(wall_pressure(run)[sel])))
             own.append(float(np.mean(model.P_S2_of_structure(s, c["Z_str"][sel],
                                                              c["delta_agg"][sel], law.r_agg, p))))
             dyn.append(float(np.mean(model.P_dyn(c["phi"][sel], run.v_wall()[sel], p))))
@@ -151,7 +146,7 @@ def implied_constants(runs, law):
     for run in runs:
         c = run.curve
         s = c["phi"] / p.phi_agg
-        P = _measured(run)
+        P = wall_pressure(run)
         sel = (s >= STAGE2_WINDOW[0]) & (s <= STAGE2_WINDOW[1]) & (P > 0)
         s2.append(s[sel])
         P2.append(P[sel])
@@ -192,7 +187,7 @@ def summary(runs, law):
                                            if np.isfinite(s23) else "")]
     z4 = [first_crossing(run.curve["phi"] / p.phi_agg, run.curve["Z_str"], 4.0) for run in runs]
     m, sd, n = single_aggregate.mean_sd(z4)
-    if np.isfinite(z4).any():
+    if n:
         lines.append(f"<Z_str> first reaches 4 at phi_str = {_g(m)}"
                      + (f" ± {_g(sd, 2)}" if np.isfinite(sd) else "")
                      + f" ({', '.join(_g(z) for z in z4)}; the paper's law (6/0.64) phi_str: "
@@ -281,7 +276,7 @@ def breaking_check(run, law):
            f"P_rot = {model.P_rot(law.r_agg, p):.3g} Pa (P_mid = "
            f"{model.P_mid(law.r_agg, p):.3g} Pa):", "",
            "| phi_str | -dE_break/dV (Pa) | measured P (Pa) | ratio |", "|---|---|---|---|"]
-    P = np.interp(t["step"], c["step"], _measured(run))
+    P = np.interp(t["step"], c["step"], wall_pressure(run))
     for a, b in ((0.2, 0.3), (0.3, 0.4), (0.4, 0.5), (0.5, 0.6)):
         sel = np.nonzero((s >= a) & (s <= b))[0]
         if len(sel) < 2:
@@ -302,8 +297,8 @@ def fig_stages(path, runs, law):
     fig, ax = plt.subplots(figsize=(6, 4.2))
     for run in runs:
         c = run.curve
-        ok = _measured(run) > 0
-        ax.plot(c["phi"][ok] / p.phi_agg, _measured(run)[ok], ".", ms=2, alpha=0.5,
+        ok = wall_pressure(run) > 0
+        ax.plot(c["phi"][ok] / p.phi_agg, wall_pressure(run)[ok], ".", ms=2, alpha=0.5,
                 label=f"run, tau = {run.tau():.2g} s")
     c = runs[0].curve
     ax.plot(c["phi"] / p.phi_agg, model.P_dyn(c["phi"], runs[0].v_wall(), p), color="0.6",
@@ -404,7 +399,7 @@ def fig_energy(path, runs, law):
             dEdV = -np.gradient(t["E_break"], V)
         ok = (s > 0.2) & (s < 0.7) & np.isfinite(dEdV)
         bx.plot(s[ok], dEdV[ok], ".", ms=2, label="-dE_break/dV")
-        bx.plot(s[ok], np.interp(t["step"][ok], c["step"], _measured(run)), "-", lw=0.8,
+        bx.plot(s[ok], np.interp(t["step"][ok], c["step"], wall_pressure(run)), "-", lw=0.8,
                 label="measured P")
         bx.axhline(model.P_rot(law.r_agg, p), color="r", ls="--",
                    label="P_rot = N_rot W_break / V_agg")

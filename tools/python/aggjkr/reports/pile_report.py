@@ -19,7 +19,7 @@ from matplotlib.patches import Circle
 
 from ..io.pile_run import (PileRun, first_crossing, mean_pressure, nearest,
                            pressure_table, read_snapshot, rotation_drop, rows_near,
-                           thin_pile_warning)
+                           thin_pile_warning, wall_pressure)
 from ..physics import model
 from . import pile_model, plots
 from .text import found
@@ -266,7 +266,7 @@ def stage1_table(run, r_agg, p, phi_str_points=STAGE1_PHI_STR, blocks=STAGE1_BLO
     job still going: its mean over part of the window would be biased)."""
     c = run.curve
     s = c["phi"] / p.phi_agg
-    P = 0.5 * (c["P_top"] + c["P_bottom"])
+    P = wall_pressure(run)
     P_dyn = model.P_dyn(c["phi"], run.v_wall(), p)
     out = []
     for s0 in phi_str_points:
