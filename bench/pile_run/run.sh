@@ -17,11 +17,7 @@ ragg=${2:?$usage}; tau=${3:?$usage}; steps_at=${4:?$usage}; np=${5:-2}; nsteps=$
 bin=${AGGJKR_BIN:-$top/build/bin}
 . "$top/tools/launch.sh"; set_launch "$np"
 for at in $steps_at; do
-  if [ ! -f "$run/pile.restart.$at" ]; then
-    echo "pile_run: no $run/pile.restart.$at; the run's restart files are at steps:" \
-      $(ls "$run" | sed -n 's/^pile\.restart\.//p' | sort -n) >&2
-    exit 1
-  fi
+  need_restart pile_run "$run" "$at"
   w=$(mktemp -d)
   (cd "$w" && OMP_NUM_THREADS=1 stdbuf -o0 "${launch[@]}" \
     "$bin/lmp" -nocite -log log.lammps -in "$top/examples/pile-compression/in.pile-compression" \

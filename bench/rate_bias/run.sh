@@ -10,13 +10,9 @@ here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 run=$(cd "${1:?usage: run.sh RUNDIR STEP RAGG TAU_RUN TAU PHI_END [NP]}" && pwd)
 step=$2; ragg=$3; tau_run=$4; tau=$5; phi_end=$6; np=${7:-2}
-if [ ! -f "$run/pile.restart.$step" ]; then
-  echo "rate_bias: no $run/pile.restart.$step; the run's restart files are at steps:" \
-    $(ls "$run" | sed -n 's/^pile\.restart\.//p' | sort -n) >&2
-  exit 1
-fi
-w=$(mktemp -d)
 . "$top/tools/launch.sh"; set_launch "$np"
+need_restart rate_bias "$run" "$step"
+w=$(mktemp -d)
 (cd "$w" && OMP_NUM_THREADS=1 stdbuf -o0 "${launch[@]}" "$top/build/bin/lmp" \
   -nocite -log log.lammps -in "$here/in.rate_bias" -var restart "$run/pile.restart.$step" \
   -var ragg "$ragg" -var tau_run "$tau_run" -var tau "$tau" -var phi_end "$phi_end" ${AGGJKR_DECK_VARS:-} \
