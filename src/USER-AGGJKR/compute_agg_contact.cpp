@@ -32,7 +32,7 @@ static constexpr double RAD2DEG = 180.0 / M_PI;
 
 ComputeAggContact::ComputeAggContact(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), centres(nullptr), pair(nullptr), nbins(9), forces(false),
-    ghosts_checked(false),
+    ghosts_checked(false), friction_warned(false),
     stress_sum(0.0), outside_pairs(0.0), nlocal_rows(0)
 {
   const std::string usage =
@@ -91,11 +91,14 @@ void ComputeAggContact::init()
                "Compute agg/contact forces yes sums the grain contacts of pair_style aggjkr, "
                "which is not defined (or is one of several under pair_style hybrid: give "
                "the aggregates one aggjkr instance)");
-  if (pair->frictional() && comm->me == 0)
+  // once per compute: a deck's every run would repeat it
+  if (pair->frictional() && !friction_warned && comm->me == 0) {
+    friction_warned = true;
     error->warning(FLERR,
                    "Compute agg/contact forces yes sums the normal (JKR and damping) forces "
                    "of the grain contacts; the sliding springs of 'tangential wada' are left "
                    "out of the aggregate forces and the stress");
+  }
 }
 
 /* pairs of aggregates whose centres lie within 2 r_agg (the domain's

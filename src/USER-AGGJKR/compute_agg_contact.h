@@ -40,6 +40,7 @@ class ComputeAggContact : public Compute {
   int nbins;
   bool forces;    // 'forces yes': sum the grain contacts between aggregates
   bool ghosts_checked;    // ghosts' molecule IDs found communicated in this run
+  bool friction_warned;   // the warning that friction is left out, given once
   struct Pair {
     int i, j;                // aggregates (chunk IDs), i < j
     double d, delta, theta;

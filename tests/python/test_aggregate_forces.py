@@ -167,6 +167,23 @@ def test_a_rank_without_grains(tmp_path, squeezed):
     np.testing.assert_allclose(values["n2"], values["n1"], rtol=1e-9)
 
 
+def test_friction_left_out_is_said_once(tmp_path, pile10):
+    """With tangential wada, compute agg/contact forces yes warns that the
+    sliding springs are not in its sums: once, not at every run of a deck
+    (the pile deck's three runs printed it three times)."""
+    deck = aggregates_preamble(pair="aggjkr tangential wada") + f"""
+compute chunk all chunk/atom molecule
+compute cont all agg/contact chunk {RAGG} forces yes
+thermo_style custom step c_cont[1]
+run 0
+run 0
+run 0
+"""
+    rc, out = run_lmp(deck.format(data=pile10, ice=ICE_FILE), str(tmp_path), 1)
+    assert rc == 0, out
+    assert out.count("the sliding springs of 'tangential wada' are left out") == 1, out
+
+
 @pytest.mark.parametrize("compute", [f"agg/contact chunk {RAGG} forces yes", "agg/coordination"])
 def test_computes_need_ghost_molecule_ids(compute):
     """A fix property/atom with 'ghost yes' that does not hold mol does not
