@@ -255,3 +255,24 @@ def test_aggregate_forces_sh_needs_the_runs_restart_files(tmp_path):
     assert res.returncode == 1
     assert "no pile.restart.STEP" in res.stderr and "run.sh" in res.stderr
     assert not (tmp_path / "forces.txt").exists()
+
+
+@pytest.mark.parametrize("tangential", ["none", "wada"])
+def test_forces_of_a_frictional_run_say_they_are_normal_only(tmp_path, pile10, tangential):
+    """in.aggregate-forces on a frictional run marks forces.txt (compute
+    agg/contact sums the normal contact forces only), and the pile report
+    reads the mark; a frictionless run's file carries none."""
+    from aggjkr.io import pile_run
+    from conftest import POTENTIALS, ROOT
+    from test_pile_deck import run_deck
+    rc, out = run_deck(tmp_path, np_ranks=1, data=pile10, steps=300, tangential=tangential,
+                       dt=2e-11)
+    assert rc == 0, out
+    deck = os.path.join(ROOT, "examples", "pile-compression", "in.aggregate-forces")
+    args = ("-var", "restart", "pile.restart.300", "-var", "ragg", "10", "-var", "tau", "1e-6",
+            "-var", "tangential", tangential, "-var", "potentials", POTENTIALS)
+    rc, out = run_lmp(open(deck).read(), str(tmp_path), 1, args=args)
+    assert rc == 0, out
+    table, _ = pile_run.read_forces(str(tmp_path))
+    assert len(table["step"]) == 1
+    assert pile_run.forces_normal_only(str(tmp_path)) == (tangential == "wada")

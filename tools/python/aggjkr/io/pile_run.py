@@ -180,6 +180,20 @@ def read_forces(directory):
     return table, dict(sorted(dumps.items()))
 
 
+# the header line in.aggregate-forces adds to forces.txt for a frictional run
+NORMAL_FORCES_ONLY = "# tangential wada:"
+
+
+def forces_normal_only(directory):
+    """True when forces.txt comes from a frictional run: its sigma_zz and
+    aggregate forces hold the normal contact forces only."""
+    path = os.path.join(directory, "forces.txt")
+    if not os.path.exists(path):
+        return False
+    with open(path) as f:
+        return any(l.startswith(NORMAL_FORCES_ONLY) for l in f)
+
+
 def snapshot_files(directory):
     """{step: path} of snapshot.STEP.dump or snapshot.STEP.dump.gz."""
     out = {}
@@ -239,6 +253,10 @@ class PileRun:
         if not hasattr(self, "_forces"):
             self._forces = read_forces(self.directory)
         return self._forces
+
+    def forces_normal_only(self):
+        """forces_normal_only() of this run's directory."""
+        return forces_normal_only(self.directory)
 
     def box_area(self):
         """L_x L_y from the box of the first snapshot, or of the contact list

@@ -234,9 +234,12 @@ def force_check(runs, law):
     d, f = np.concatenate(d_all), np.concatenate(f_all)
     edges = np.array([0, 1.5, 3, 6, 10, 15, 25, 40]) * p.r
     lines = ["", "Force between aggregates measured in the pile (compute agg/contact forces "
-             f"yes, {len(d)} pair-states), against the single-aggregate law:", "",
-             "| delta_agg / r | pairs | F_agg median (uN) | 25-75% (uN) | law (uN) | "
-             "median / law |", "|---|---|---|---|---|---|"]
+             f"yes, {len(d)} pair-states), against the single-aggregate law:", ""]
+    if any(run.forces_normal_only() for run in runs):
+        lines += ["Frictional run (tangential wada): F_agg and sigma_zz below hold the normal "
+                  "contact forces only; the sliding springs' share is left out of both.", ""]
+    lines += ["| delta_agg / r | pairs | F_agg median (uN) | 25-75% (uN) | law (uN) | "
+              "median / law |", "|---|---|---|---|---|---|"]
     for a, b in zip(edges[:-1], edges[1:]):
         sel = (d >= a) & (d < b)
         if sel.sum() < 3:
