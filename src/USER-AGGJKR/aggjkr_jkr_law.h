@@ -103,18 +103,23 @@ inline double inverse_cube_root(double q)
    m = (1/18) / D, D = A^2 - AB + B^2, which has no cancellation for large
    s. Then u = sqrt(2m) = 1 / (3 sqrt(D)) and y = (u + sqrt(4/(3u) - u^2))/2
    (the larger root), with 4/(3u) = 4 sqrt(D). No iteration on the contact
-   equation, no branches, two divisions (1/A is the inverse cube root);
+   equation, no branches, one division, (1/3)/sqrt(D) (1/A is the inverse
+   cube root);
    sqrt arguments are clamped at 0 against round-off at the break point.
    Accuracy in a/a0: 2e-15 relative for s > -0.5; near the break, where
    d(a)/d(delta) is infinite, 1e-12, which is a change of delta below 1e-20
    delta0. */
 inline double contact_radius_root(double s)
 {
-  const double disc = 1.0 / 1296.0 + s * s * s / 729.0;
+  // t = s/9 by a multiplication: s^3/729 = t^3 and AB = -t. Written as
+  // divisions by 729 and 9 they were two of the force loop's four
+  // divisions per contact, its slowest instructions (doc/performance.md)
+  const double t = s * (1.0 / 9.0);
+  const double disc = 1.0 / 1296.0 + t * t * t;
   const double q = 1.0 / 36.0 + std::sqrt(clamp_positive(disc));
   const double A_inv = inverse_cube_root(q);
   const double A = q * A_inv * A_inv;
-  const double AB = -s / 9.0;
+  const double AB = -t;
   const double B = AB * A_inv;
   const double D = A * A - AB + B * B;
   const double sqrt_D = std::sqrt(D);
