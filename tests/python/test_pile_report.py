@@ -311,7 +311,7 @@ def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path, r_agg_r, see
         assert c["phi"][-1] >= 0.64
         s = c["phi"] / P.phi_agg
         stage2 = (s >= 0.8) & (s <= 1.25)
-        mean = 0.5 * (c["P_top"] + c["P_bottom"])
+        mean = pile_run.wall_pressure(run)
         # each output swings by ~6% between the walls; their means agree
         # (no systematic difference: measured 0.4% and 0.002% at 12 r, 0.08% at 16 r)
         assert abs(np.mean((c["P_top"] - c["P_bottom"])[stage2])) < 0.02 * np.mean(mean[stage2])
@@ -340,7 +340,7 @@ def test_stage_2_of_the_reference_pile_does_not_depend_on_the_rate():
             c = run.curve
             sel = pile_run.rows_near(c["phi"] / P.phi_agg, s0)
             assert sel.sum() >= 20
-            press.append(np.mean(0.5 * (c["P_top"] + c["P_bottom"])[sel]))
+            press.append(np.mean(pile_run.wall_pressure(run)[sel]))
             dyn.append(np.mean(model.P_dyn(c["phi"], run.v_wall())[sel]))
         assert dyn[0] < 0.01 * press[0] and dyn[1] < 0.01 * press[1]
         assert abs(press[1] / press[0] - 1) < 0.15, (s0, press)

@@ -300,8 +300,9 @@ def fig_stages(path, runs, law):
     fig, ax = plt.subplots(figsize=(6, 4.2))
     for run in runs:
         c = run.curve
-        ok = wall_pressure(run) > 0
-        ax.plot(c["phi"][ok] / p.phi_agg, wall_pressure(run)[ok], ".", ms=2, alpha=0.5,
+        P = wall_pressure(run)
+        ok = P > 0
+        ax.plot(c["phi"][ok] / p.phi_agg, P[ok], ".", ms=2, alpha=0.5,
                 label=f"run, tau = {run.tau():.2g} s")
     c = runs[0].curve
     ax.plot(c["phi"] / p.phi_agg, model.P_dyn(c["phi"], runs[0].v_wall(), p), color="0.6",
