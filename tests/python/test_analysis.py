@@ -563,6 +563,45 @@ def test_first_failure_finds_the_peak_the_trough_and_the_climb(tmp_path):
     assert friction.first_failure(readers.read_csv(str(q))) is None
 
 
+def test_friction_compare_cuts_both_runs_at_the_shorter_ones_end(tmp_path):
+    """python3 -m aggjkr friction-compare: one seed at one tau run twice, the
+    second stopped at delta_wall = 1.1 um (a job's walltime) and failing at
+    9.5 uN instead of 10. Both are measured over delta_wall <= 1.1 um: the
+    end force is the first run's hardening line in the last 5% of that
+    range (its middle, 1.0725 um), not at its own end of 1.5 um; two taus
+    are refused."""
+    from aggjkr.reports import friction
+    first, second = tmp_path / "first", tmp_path / "second"
+    first.mkdir()
+    second.mkdir()
+    d1 = _write_failing_run(first / "r16-s1.csv", peak=10e-6, trough=1.5e-6)
+    d2 = _write_failing_run(second / "r16-s1.csv", peak=9.5e-6, trough=2e-6)
+    lines = (second / "r16-s1.csv").read_text().splitlines()
+    kept = [lines[0]] + [w for w in lines[1:] if float(w.split(",")[2]) <= 1.1e-6]
+    (second / "r16-s1.csv").write_text("\n".join(kept) + "\n")
+    res = subprocess.run(["/usr/bin/python3", "-m", "aggjkr", "friction-compare",
+                          "--first", str(first / "r16-s1.csv"), "--second", str(second / "r16-s1.csv"),
+                          "--labels", "old constant", "new constant"],
+                         capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    assert "first: old constant; second: new constant; tau = 1e-4 s" in res.stdout
+    row = next(line for line in res.stdout.splitlines() if line.startswith("| 16 r | 1 |"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[2] == "1.1"
+    assert cells[4] == f"10 at {d1 * 1e6:.3f} -> 9.5 at {d2 * 1e6:.3f} (-5.0%)"
+    climbs = [float(v) for v in cells[5].split(" (")[0].split(" -> ")]
+    assert climbs == pytest.approx([200.0, 200.0], rel=1e-2)
+    a, b = _hardening_at(1e-6, d1, 1.5e-6), _hardening_at(1e-6, d2, 2e-6)
+    assert cells[6] == f"{a * 1e6:.3g} -> {b * 1e6:.3g} ({b / a - 1:+.0%})"
+    a, b = _hardening_at(1.0725e-6, d1, 1.5e-6), _hardening_at(1.0725e-6, d2, 2e-6)
+    assert cells[7] == f"{a * 1e6:.3g} -> {b * 1e6:.3g} ({b / a - 1:+.0%})"
+    assert cells[8] == "8.1 -> 8.1 (+0%)"
+    _write_failing_run(second / "r16-s2.csv", tau=1e-5)
+    _write_failing_run(first / "r16-s2.csv", tau=1e-4)
+    with pytest.raises(ValueError, match="at one tau"):
+        friction.same_tau_pairs([str(first / "r16-s2.csv")], [str(second / "r16-s2.csv")])
+
+
 def test_friction_rate_puts_one_seed_at_two_taus_side_by_side(tmp_path):
     """python3 -m aggjkr friction-rate: one seed at tau = 1e-4 s failing at
     10 uN and at 1e-5 s failing at 9.5 uN; the row gives both taus' first

@@ -41,6 +41,24 @@ def rate_pairs(slow, fast, params=None):
     return [(ra, s, a, b) for (ra, s), (a, b) in both.items()]
 
 
+def same_tau_pairs(first, second, params=None):
+    """[(r_agg, seed, SingleAggregateRun first, second)]: the same seed at
+    one tau run twice (two builds, two constants), each fitted over the rows
+    both runs have, delta_wall up to the shorter run's last: a run stopped
+    early (a job's walltime) compares with a whole one over its own range."""
+    both = _matched(first, second, params)
+    out = []
+    for (ra, s), (a, b) in both.items():
+        if not np.isclose(a.tau, b.tau, rtol=0.01):
+            raise ValueError(f"{a.path} (tau = {a.tau:.3g} s) and {b.path} (tau = {b.tau:.3g} s): "
+                             "runs compared side by side must be squeezed at one tau "
+                             "(friction-rate compares two taus)")
+        upto = min(a.delta_end, b.delta_end)
+        out.append((ra, s, single_aggregate.summarize(a.path, params, upto),
+                    single_aggregate.summarize(b.path, params, upto)))
+    return out
+
+
 def _F(run):
     return f"{run.F_max * 1e6:.3g}" if np.isfinite(run.F_max) else "no plateau"
 
@@ -139,6 +157,13 @@ def _versus(a, b, scale=1.0):
     return f"{a * scale:.3g} vs {b * scale:.3g} ({_ratio(b, a)})"
 
 
+def _then(a, b, scale=1.0):
+    """'a -> b (+x%)', scaled, the change of b from a; '-' for a value that is missing."""
+    if not (np.isfinite(a) and np.isfinite(b)):
+        return "-"
+    return f"{a * scale:.3g} -> {b * scale:.3g} ({_ratio(a, b)})"
+
+
 def _peak(failure):
     """'F (uN) at delta (um)' of a first_failure, 'none' where there is none."""
     return "none" if failure is None else f"{failure.F * 1e6:.4g} at {failure.delta * 1e6:.3f}"
@@ -158,6 +183,27 @@ def rate_table(matched, at=1.0e-6):
         lines.append(f"| {ra} r | {s} | {b.tau:.3g} | {_versus(a.k, b.k)} | {failure} | "
                      f"{_versus(force_near(a, at), force_near(b, at), 1e6)} | "
                      f"{_versus(end_force(a), end_force(b), 1e6)} |")
+    return "\n".join(lines)
+
+
+def same_tau_table(matched, at=1.0e-6):
+    """Markdown: each seed's two runs of same_tau_pairs, first -> second
+    (change): k_agg, the first failure, the climb to it, F_top near
+    delta_wall = at and at the end of the common range, <Z_agg> there."""
+    lines = ["| r_agg | seed | delta_wall up to (um) | k_agg (N/m) | first failure: F_top (uN) "
+             "at delta_wall (um) | climb, 20-80% (N/m) | "
+             f"F_top at {at * 1e6:g} um | F_top at the end | <Z_agg> at the end |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for ra, s, a, b in matched:
+        fa, fb = first_failure(a.curve), first_failure(b.curve)
+        failure = f"{_peak(fa)} -> {_peak(fb)}" + \
+            (f" ({fb.F / fa.F - 1:+.1%})" if fa is not None and fb is not None else "")
+        climb = _then(fa.rise, fb.rise) if fa is not None and fb is not None else "-"
+        lines.append(f"| {ra} r | {s} | {a.delta_end * 1e6:.3g} | {_then(a.k, b.k)} | "
+                     f"{failure} | {climb} | "
+                     f"{_then(force_near(a, at), force_near(b, at), 1e6)} | "
+                     f"{_then(end_force(a), end_force(b), 1e6)} | "
+                     f"{_then(a.Z_end, b.Z_end)} |")
     return "\n".join(lines)
 
 
@@ -239,6 +285,13 @@ def _friction_rate(a):
     print(rate_table(matched))
 
 
+def _friction_compare(a):
+    matched = same_tau_pairs(a.first, a.second)
+    print(f"first: {a.labels[0]}; second: {a.labels[1]}; "
+          f"{single_aggregate.tau_label([m[2] for m in matched])} (from the rows)")
+    print(same_tau_table(matched))
+
+
 def register(sub):
     s = sub.add_parser("friction", help="runs without and with friction (tangential wada), "
                        "paired by r_agg and seed: fits, first brittle failure, force curves")
@@ -251,3 +304,10 @@ def register(sub):
     s.add_argument("--slow", nargs="+", required=True)
     s.add_argument("--fast", nargs="+", required=True)
     s.set_defaults(run=_friction_rate)
+    s = sub.add_parser("friction-compare", help="the same seeds at one tau run twice "
+                       "(another constant or build): k_agg, first failure, climb and F_top "
+                       "side by side, over the delta_wall both runs reach")
+    s.add_argument("--first", nargs="+", required=True)
+    s.add_argument("--second", nargs="+", required=True)
+    s.add_argument("--labels", nargs=2, default=("first", "second"), metavar=("FIRST", "SECOND"))
+    s.set_defaults(run=_friction_compare)

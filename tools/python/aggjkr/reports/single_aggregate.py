@@ -44,10 +44,16 @@ def name_of(path):
     return int(m.group(1)), int(m.group(2))
 
 
-def summarize(path, params=None):
+def summarize(path, params=None, upto=None):
+    """The section-4 fit and the measures of one run's force.csv; with upto
+    (m), of its rows with delta_wall <= upto only, so that a run cut short
+    compares with a whole one over the same range."""
     p = params or model.DEFAULT
     r_agg_r, seed = name_of(path)
     d = readers.read_csv(path, required=("time", "delta_wall", "F_top", "F_bottom", "Z_agg"))
+    if upto is not None:
+        keep = d["delta_wall"] <= upto
+        d = {column: values[keep] for column, values in d.items()}
     R = r_agg_r * p.r
     res = fit.fit_aggregate_force(d["delta_wall"], d["F_top"], R, params=p)
     beyond = d["delta_wall"] > p.delta_off_r * p.r
