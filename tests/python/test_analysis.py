@@ -581,10 +581,11 @@ def test_friction_compare_cuts_both_runs_at_the_shorter_ones_end(tmp_path):
     (second / "r16-s1.csv").write_text("\n".join(kept) + "\n")
     res = subprocess.run(["/usr/bin/python3", "-m", "aggjkr", "friction-compare",
                           "--first", str(first / "r16-s1.csv"), "--second", str(second / "r16-s1.csv"),
-                          "--labels", "old constant", "new constant"],
+                          "--labels", "old constant", "new constant", "--out", str(tmp_path / "kt.png")],
                          capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
     assert "first: old constant; second: new constant; tau = 1e-4 s" in res.stdout
+    assert (tmp_path / "kt.png").stat().st_size > 0
     row = next(line for line in res.stdout.splitlines() if line.startswith("| 16 r | 1 |"))
     cells = [c.strip() for c in row.strip("|").split("|")]
     assert cells[2] == "1.1"

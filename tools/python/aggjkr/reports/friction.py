@@ -243,9 +243,11 @@ def table(matched):
     return "\n".join(lines)
 
 
-def figure(out, matched):
-    """F_top and <Z_agg> against delta_wall: each pair in one colour,
-    frictionless dashed, frictional solid; one column per r_agg."""
+def figure(out, matched, labels=("frictionless", "tangential wada"),
+           title="single-aggregate compression with and without friction"):
+    """F_top and <Z_agg> against delta_wall: each pair in one colour, its
+    first run (labels[0]: frictionless) dashed, its second solid; one
+    column per r_agg."""
     import matplotlib.pyplot as plt
     sizes = sorted({m[0] for m in matched})
     fig, axes = plt.subplots(2, len(sizes), figsize=(5.2 * len(sizes), 6.4), squeeze=False,
@@ -254,7 +256,7 @@ def figure(out, matched):
         top, bottom = axes[0][col], axes[1][col]
         for n, (_, s, a, b) in enumerate(m for m in matched if m[0] == ra):
             colour = f"C{n}"
-            for run, style, label in ((a, "--", "frictionless"), (b, "-", "tangential wada")):
+            for run, style, label in ((a, "--", labels[0]), (b, "-", labels[1])):
                 d = run.curve
                 top.plot(d["delta_wall"] * 1e6, d["F_top"] * 1e6, style, color=colour, lw=1,
                          label=f"seed {s}, {label}")
@@ -265,7 +267,7 @@ def figure(out, matched):
         bottom.set_ylabel(r"$\langle Z_{\rm agg}\rangle$")
         bottom.set_xlabel(r"$\delta_{\rm wall}$ (µm)")
         top.legend(fontsize=6, ncol=2)
-    fig.suptitle("single-aggregate compression with and without friction", fontsize=10)
+    fig.suptitle(title, fontsize=10)
     return plots.finish(fig, out)
 
 
@@ -290,6 +292,8 @@ def _friction_compare(a):
     print(f"first: {a.labels[0]}; second: {a.labels[1]}; "
           f"{single_aggregate.tau_label([m[2] for m in matched])} (from the rows)")
     print(same_tau_table(matched))
+    if a.out:
+        print(f"wrote {figure(a.out, matched, a.labels, f'{a.labels[0]} and {a.labels[1]}')}")
 
 
 def register(sub):
@@ -310,4 +314,5 @@ def register(sub):
     s.add_argument("--first", nargs="+", required=True)
     s.add_argument("--second", nargs="+", required=True)
     s.add_argument("--labels", nargs=2, default=("first", "second"), metavar=("FIRST", "SECOND"))
+    s.add_argument("--out", default=None, help="the force curves of each pair (PNG)")
     s.set_defaults(run=_friction_compare)
