@@ -7,7 +7,12 @@
 #   e.g. bench/pile_run/run.sh examples/pile-compression/out-r12-s1-t1e-5 12 1e-5 "300000 700000" 2 4000
 # AGGJKR_DECK_VARS: further -var settings (e.g. "-var tangential wada" for
 # a frictional run's files, or "-var balance_every 5000"); AGGJKR_BIN the
-# build to time (default build/bin).
+# build to time (default build/bin); AGGJKR_MPIRUN_OPTIONS: options for
+# mpirun (e.g. "--bind-to none"); AGGJKR_TIMER_SYNC=1: LAMMPS's timer sync,
+# a barrier before each timed section, so that the time a rank waits for
+# the other shows as Sync instead of inside Comm (run on z slabs,
+# processors 1 1 NP: the deck's own switch to them re-reads the input
+# after a clear, which would drop the timer setting).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
@@ -15,26 +20,35 @@ usage="usage: run.sh RUNDIR RAGG TAU \"STEP [STEP ...]\" [NP] [STEPS]"
 run=$(cd "${1:?$usage}" && pwd)
 ragg=${2:?$usage}; tau=${3:?$usage}; steps_at=${4:?$usage}; np=${5:-2}; nsteps=${6:-4000}
 bin=${AGGJKR_BIN:-$top/build/bin}
-. "$top/tools/launch.sh"; set_launch "$np"
+. "$top/tools/launch.sh"; set_launch "$np" ${AGGJKR_MPIRUN_OPTIONS:-}
+deck=$top/examples/pile-compression/in.pile-compression
+sync_vars=()
+if [ "${AGGJKR_TIMER_SYNC:-0}" = 1 ]; then sync_vars=(-var procs "1 1 $np"); fi
 for at in $steps_at; do
   need_restart pile_run "$run" "$at"
   w=$(mktemp -d)
+  input=$deck
+  if [ "${AGGJKR_TIMER_SYNC:-0}" = 1 ]; then
+    printf 'timer sync\ninclude %s\n' "$deck" > "$w/in.sync"
+    input=$w/in.sync
+  fi
   (cd "$w" && OMP_NUM_THREADS=1 stdbuf -o0 "${launch[@]}" \
-    "$bin/lmp" -nocite -log log.lammps -in "$top/examples/pile-compression/in.pile-compression" \
+    "$bin/lmp" -nocite -log log.lammps -in "$input" "${sync_vars[@]}" \
     -var restart "$run/pile.restart.$at" -var ragg "$ragg" -var tau "$tau" -var phi_end 0.9 \
     -var every 1000 -var snapshots 100000000 -var steps "$nsteps" -var potentials "$top/potentials" \
     ${AGGJKR_DECK_VARS:-} > screen.txt 2>&1) || { tail -5 "$w/screen.txt"; exit 1; }
   awk -v np="$np" -v at="$at" '
     /^Loop time of/ {loop = $4; steps = $9; atoms = $12}
-    /^(Pair|Neigh|Comm|Output|Modify|Other) +\|/ {part[$1] = $(NF)}
+    /^(Pair|Neigh|Comm|Output|Modify|Sync|Other) +\|/ {part[$1] = $(NF)}
     /^Neighbor list builds/ {builds = $NF}
     /^Total # of neighbors/ {pairs = $NF}
     END {
       printf "step %s: %d steps of %d atoms on %d ranks: %.4f core-us per atom-step, %.1f ns pair time per neighbour pair, %d neighbour-list builds (every %.0f steps)\n",
         at, steps, atoms, np, loop * np / (steps * atoms) * 1e6,
         loop * part["Pair"] / 100 * np / (steps * pairs) * 1e9, builds, steps / (builds > 0 ? builds : 1)
-      printf "  breakdown (%% of loop time): Pair %s, Neigh %s, Comm %s, Modify %s, Output %s, Other %s\n",
-        part["Pair"], part["Neigh"], part["Comm"], part["Modify"], part["Output"], part["Other"]
+      printf "  breakdown (%% of loop time): Pair %s, Neigh %s, Comm %s, Modify %s, Output %s,%s Other %s\n",
+        part["Pair"], part["Neigh"], part["Comm"], part["Modify"], part["Output"],
+        ("Sync" in part ? " Sync " part["Sync"] "," : ""), part["Other"]
     }' "$w/log.lammps"
   echo "  (files in $w)"
 done
