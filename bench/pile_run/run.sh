@@ -21,17 +21,17 @@ run=$(cd "${1:?$usage}" && pwd)
 ragg=${2:?$usage}; tau=${3:?$usage}; steps_at=${4:?$usage}; np=${5:-2}; nsteps=${6:-4000}
 bin=${AGGJKR_BIN:-$top/build/bin}
 . "$top/tools/launch.sh"; set_launch "$np" ${AGGJKR_MPIRUN_OPTIONS:-}
-deck=$top/examples/pile-compression/in.pile-compression
+input=$top/examples/pile-compression/in.pile-compression
 sync_vars=()
-if [ "${AGGJKR_TIMER_SYNC:-0}" = 1 ]; then sync_vars=(-var procs "1 1 $np"); fi
+if [ "${AGGJKR_TIMER_SYNC:-0}" = 1 ]; then
+  sync_deck=$(mktemp)
+  printf 'timer sync\ninclude %s\n' "$input" > "$sync_deck"
+  input=$sync_deck
+  sync_vars=(-var procs "1 1 $np")
+fi
 for at in $steps_at; do
   need_restart pile_run "$run" "$at"
   w=$(mktemp -d)
-  input=$deck
-  if [ "${AGGJKR_TIMER_SYNC:-0}" = 1 ]; then
-    printf 'timer sync\ninclude %s\n' "$deck" > "$w/in.sync"
-    input=$w/in.sync
-  fi
   (cd "$w" && OMP_NUM_THREADS=1 stdbuf -o0 "${launch[@]}" \
     "$bin/lmp" -nocite -log log.lammps -in "$input" "${sync_vars[@]}" \
     -var restart "$run/pile.restart.$at" -var ragg "$ragg" -var tau "$tau" -var phi_end 0.9 \

@@ -54,8 +54,10 @@ def same_tau_pairs(first, second, params=None):
                              "runs compared side by side must be squeezed at one tau "
                              "(friction-rate compares two taus)")
         upto = min(a.delta_end, b.delta_end)
-        out.append((ra, s, single_aggregate.summarize(a.path, params, upto),
-                    single_aggregate.summarize(b.path, params, upto)))
+
+        def cut(run):   # only the longer run is fitted again, over the common range
+            return run if run.delta_end <= upto else single_aggregate.summarize(run.path, params, upto)
+        out.append((ra, s, cut(a), cut(b)))
     return out
 
 
