@@ -10,9 +10,11 @@
 # build to time (default build/bin); AGGJKR_MPIRUN_OPTIONS: options for
 # mpirun (e.g. "--bind-to none"); AGGJKR_TIMER_SYNC=1: LAMMPS's timer sync,
 # a barrier before each timed section, so that the time a rank waits for
-# the other shows as Sync instead of inside Comm (run on z slabs,
-# processors 1 1 NP: the deck's own switch to them re-reads the input
-# after a clear, which would drop the timer setting).
+# the other shows as Sync instead of inside Comm; AGGJKR_DECK_PREFIX:
+# LAMMPS commands, one per line, run before the deck (e.g. "neigh_modify
+# binsize 2.2084e-7"). Either runs on z slabs, processors 1 1 NP: the
+# deck's own switch to them re-reads the input after a clear, which would
+# drop the commands given before it.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
@@ -22,18 +24,20 @@ ragg=${2:?$usage}; tau=${3:?$usage}; steps_at=${4:?$usage}; np=${5:-2}; nsteps=$
 bin=${AGGJKR_BIN:-$top/build/bin}
 . "$top/tools/launch.sh"; set_launch "$np" ${AGGJKR_MPIRUN_OPTIONS:-}
 input=$top/examples/pile-compression/in.pile-compression
-sync_vars=()
-if [ "${AGGJKR_TIMER_SYNC:-0}" = 1 ]; then
-  sync_deck=$(mktemp)
-  printf 'timer sync\ninclude %s\n' "$input" > "$sync_deck"
-  input=$sync_deck
-  sync_vars=(-var procs "1 1 $np")
+prefix=${AGGJKR_DECK_PREFIX:-}
+if [ "${AGGJKR_TIMER_SYNC:-0}" = 1 ]; then prefix="timer sync"$'\n'"$prefix"; fi
+prefix_vars=()
+if [ -n "$prefix" ]; then
+  prefixed_deck=$(mktemp)
+  printf '%s\ninclude %s\n' "$prefix" "$input" > "$prefixed_deck"
+  input=$prefixed_deck
+  prefix_vars=(-var procs "1 1 $np")
 fi
 for at in $steps_at; do
   need_restart pile_run "$run" "$at"
   w=$(mktemp -d)
   (cd "$w" && OMP_NUM_THREADS=1 stdbuf -o0 "${launch[@]}" \
-    "$bin/lmp" -nocite -log log.lammps -in "$input" "${sync_vars[@]}" \
+    "$bin/lmp" -nocite -log log.lammps -in "$input" "${prefix_vars[@]}" \
     -var restart "$run/pile.restart.$at" -var ragg "$ragg" -var tau "$tau" -var phi_end 0.9 \
     -var every 1000 -var snapshots 100000000 -var steps "$nsteps" -var potentials "$top/potentials" \
     ${AGGJKR_DECK_VARS:-} > screen.txt 2>&1) || { tail -5 "$w/screen.txt"; exit 1; }
