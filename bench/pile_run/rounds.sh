@@ -18,9 +18,18 @@ usage="usage: rounds.sh RUNDIR RAGG TAU STEP [ROUNDS] [STEPS]"
 run=${1:?$usage}; ragg=${2:?$usage}; tau=${3:?$usage}; at=${4:?$usage}
 rounds=${5:-6}; nsteps=${6:-3000}
 ticks() { awk '/^cpu /{print $2 + $3 + $4, $9}' /proc/stat; }  # busy, stolen
-deck() { "$top/bench/pile_scaling/run.sh" --data "$run/pile.data" "$ragg" "$nsteps" "$1" | awk -v l="$1" '$1 == l {print $3}'; }
-real() { "$here/run.sh" "$run" "$ragg" "$tau" "$at" "$1" "$nsteps" | sed -n 's/.* ranks: \([0-9.]*\) core-us.*/\1/p'; }
-table=$(mktemp)
+# the two scripts print LAMMPS's last lines on a failure: show them, since
+# the cost is read from the output and would come back empty
+cost() {  # cost SED_SCRIPT COMMAND...: core-us per atom-step from COMMAND's output
+  local pick=$1 out value; shift
+  out=$("$@" 2>&1) || { echo "$out" >&2; echo "rounds.sh: failed: $*" >&2; exit 1; }
+  value=$(sed -n "$pick" <<<"$out")
+  [ -n "$value" ] || { echo "$out" >&2; echo "rounds.sh: no core-us figure in the output of: $*" >&2; exit 1; }
+  echo "$value"
+}
+deck() { cost "s/^ *$1 *[0-9.]* *\([0-9.]*\) .*/\1/p" "$top/bench/pile_scaling/run.sh" --data "$run/pile.data" "$ragg" "$nsteps" "$1"; }
+real() { cost 's/.* ranks: \([0-9.]*\) core-us.*/\1/p' "$here/run.sh" "$run" "$ragg" "$tau" "$at" "$1" "$nsteps"; }
+table=$(mktemp); trap 'rm -f "$table"' EXIT
 for ((k = 1; k <= rounds; k++)); do
   t0=$(ticks)
   d1=$(deck 1x1); d2=$(deck 2x1); r2=$(real 2); r1=$(real 1)
@@ -45,4 +54,3 @@ if not clean:
 for name, col in zip(("deck 2 ranks", "real 2 ranks", "real 1 rank", "real 2r / 1r"), zip(*clean)):
     print(f"  {name}: median {statistics.median(col):.3f}, range {min(col):.3f}-{max(col):.3f}")
 EOF
-rm -f "$table"

@@ -28,7 +28,7 @@ prefix=${AGGJKR_DECK_PREFIX:-}
 if [ "${AGGJKR_TIMER_SYNC:-0}" = 1 ]; then prefix="timer sync"$'\n'"$prefix"; fi
 prefix_vars=()
 if [ -n "$prefix" ]; then
-  prefixed_deck=$(mktemp)
+  prefixed_deck=$(mktemp); trap 'rm -f "$prefixed_deck"' EXIT
   printf '%s\ninclude %s\n' "$prefix" "$input" > "$prefixed_deck"
   input=$prefixed_deck
   prefix_vars=(-var procs "1 1 $np")
