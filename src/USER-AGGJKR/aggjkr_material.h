@@ -44,8 +44,8 @@ inline std::string material_problem(const Material &m)
   std::ostringstream why;
   if (!(m.E > 0.0))
     why << "Young's modulus E = " << m.E << " must be > 0";
-  else if (!(m.nu > -1.0 && m.nu < 0.5))
-    why << "Poisson ratio nu = " << m.nu << " must lie in (-1, 0.5)";
+  else if (!(m.nu > -1.0 && m.nu <= 0.5))    // 0.5: incompressible, E* and G* finite
+    why << "Poisson ratio nu = " << m.nu << " must lie in (-1, 0.5]";
   else if (!(m.gamma > 0.0))
     why << "surface energy gamma = " << m.gamma
         << " must be > 0: the JKR law is scaled by the adhesion, and gamma = 0 has no pull-off "
@@ -55,7 +55,8 @@ inline std::string material_problem(const Material &m)
     why << "damping coefficient C_D = " << m.damping << " must be >= 0";
   else if (!(m.roll_crit >= 0.0))
     why << "critical rolling displacement xi_r_crit = " << m.roll_crit
-        << " must be > 0 (Wada et al. 2007 use 8e-10 m for ice)";
+        << " must be >= 0 (0: none given; tangential wada needs > 0, Wada et al. 2007 use "
+           "8e-10 m for ice)";
   return why.str();
 }
 

@@ -32,7 +32,7 @@ static constexpr double RAD2DEG = 180.0 / M_PI;
 
 ComputeAggContact::ComputeAggContact(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), centres(nullptr), pair(nullptr), nbins(9), forces(false),
-    ghosts_checked(false), friction_warned(false),
+    ghosts_checked(false), friction_warned(false), stale_warned(false),
     stress_sum(0.0), outside_pairs(0.0), nlocal_rows(0)
 {
   const std::string usage =
@@ -58,6 +58,9 @@ ComputeAggContact::ComputeAggContact(LAMMPS *lmp, int narg, char **arg) :
                  arg[iarg]);
   }
   vector_flag = 1;
+  // with forces: the steps it is invoked on are announced to it, and the
+  // pair keeps its force velocities there
+  timeflag = forces ? 1 : 0;
   size_vector = forces ? 5 : 3;
   extvector = 0;
   array_flag = 1;
@@ -91,6 +94,7 @@ void ComputeAggContact::init()
                "Compute agg/contact forces yes sums the grain contacts of pair_style aggjkr, "
                "which is not defined (or is one of several under pair_style hybrid: give "
                "the aggregates one aggjkr instance)");
+  pair->request_force_velocities(this);
   // once per compute: a deck's every run would repeat it
   if (pair->frictional() && !friction_warned && comm->me == 0) {
     friction_warned = true;
@@ -141,6 +145,16 @@ void ComputeAggContact::sum_forces()
   NeighList *list = pair->list;
   FixNeighHistory *hist = pair->history_fix();
   check_contact_flags(lmp, list, hist, "Compute agg/contact forces yes");
+  if (!pair->force_velocities_current() && !stale_warned && comm->me == 0) {
+    stale_warned = true;
+    error->warning(FLERR,
+                   "Compute agg/contact forces yes is evaluated at step {}, a step that was not "
+                   "announced to it (e.g. a variable used between runs): the grains' velocities "
+                   "are no longer those the forces used, so the damping part of the forces "
+                   "differs from what the pair applied. Use it in thermo, dumps or fix ave/* "
+                   "during a run, or after 'run 0'",
+                   update->ntimestep);
+  }
   if (!ghosts_checked) {
     check_ghost_molecules(lmp, "Compute agg/contact forces yes");
     ghosts_checked = true;

@@ -41,6 +41,7 @@ class ComputeAggContact : public Compute {
   bool forces;    // 'forces yes': sum the grain contacts between aggregates
   bool ghosts_checked;    // ghosts' molecule IDs found communicated in this run
   bool friction_warned;   // the warning that friction is left out, given once
+  bool stale_warned;      // the warning of an unannounced step, given once
   struct Pair {
     int i, j;                // aggregates (chunk IDs), i < j
     double d, delta, theta;

@@ -20,6 +20,9 @@ FixAggJKRStats::FixAggJKRStats(LAMMPS *lmp, int narg, char **arg) :
 {
   restart_global = 1;
   restart_peratom = 1;
+  // grains that create_atoms, fix deposit or fix pour add get no ID of an
+  // atom that held their slot before (set_arrays), so the ID check passes
+  create_attribute = 1;
   maxexchange = 1;
   for (double &t : totals) t = 0.0;
   grow_arrays(atom->nmax);

@@ -369,15 +369,6 @@ double FixWallAggJKR::top_velocity(double t) const
 
 Contact FixWallAggJKR::wall_contact(int itype, double radius) const
 {
-  // init() checks the types the group had then; a grain added later (fix
-  // deposit, create_atoms) may be of a type that pair aggjkr leaves alone
-  if (!type_has_wall[itype])
-    error->one(FLERR,
-               "Fix wall/aggjkr: a grain of atom type {} reached a wall, and pair aggjkr has no "
-               "material for that type (pair_coeff {} {}, or NULL under pair_style hybrid): "
-               "give the fix 'material E nu gamma C_D', set the type's material, or keep such "
-               "grains out of the fix group",
-               itype, itype, itype);
   // a flat wall: R* = r
   const AggJKR::ContactMaterial &m = type_wall[itype];
   return AggJKR::make_contact(radius, m.estar, m.gamma, m.damping);
@@ -393,6 +384,17 @@ double FixWallAggJKR::wall_force(int i, int wall, double delta, double rate, dou
 {
   const bool was = state[i][wall] > 0.5;
   if (!was && delta < 0.0) return 0.0;
+  // init() checks the types the group had then; a grain added later (fix
+  // deposit, create_atoms) may be of a type that pair aggjkr leaves alone.
+  // Noted here and stopped after the loop, which may be an OpenMP region
+  // (wall/aggjkr/omp), where an error would abort the process
+  if (!type_has_wall[atom->type[i]]) {
+    if (sums.untyped == 0) {
+      sums.untyped = atom->tag[i];
+      sums.untyped_type = atom->type[i];
+    }
+    return 0.0;
+  }
   const Contact c = wall_contact(atom->type[i], atom->radius[i]);
   if (!AggJKR::in_contact(c, was, delta)) {
     state[i][wall] = 0.0;
@@ -527,6 +529,15 @@ void FixWallAggJKR::apply_walls(bool step_taken)
   // the springs move at the steps of a run, not at its setup
   advancing = step_taken;
   const WallSums sums = sum_walls(ztop, vtop);
+  if (sums.untyped) {
+    const int itype = sums.untyped_type;
+    error->one(FLERR,
+               "Fix wall/aggjkr: grain {} of atom type {} reached a wall, and pair aggjkr has "
+               "no material for that type (pair_coeff {} {}, or NULL under pair_style hybrid): "
+               "give the fix 'material E nu gamma C_D', set the type's material, or keep such "
+               "grains out of the fix group",
+               sums.untyped, itype, itype, itype);
+  }
   step_sum[0] = sums.force[BOTTOM];
   step_sum[1] = sums.force[TOP];
   step_sum[2] = sums.energy;

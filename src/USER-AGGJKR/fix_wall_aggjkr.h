@@ -124,8 +124,15 @@ class FixWallAggJKR : public Fix {
   struct WallSums {
     double force[2] = {0.0, 0.0}, energy = 0.0, contacts[2] = {0.0, 0.0};
     double power = 0.0, break_energy = 0.0, slip_energy = 0.0, stiffening = 0.0;
+    // a grain of a type without a material that reached a wall (its ID), 0: none
+    tagint untyped = 0;
+    int untyped_type = 0;
     void add(const WallSums &o)
     {
+      if (!untyped) {
+        untyped = o.untyped;
+        untyped_type = o.untyped_type;
+      }
       slip_energy += o.slip_energy;
       stiffening += o.stiffening;
       for (int w = 0; w < 2; w++) {

@@ -21,6 +21,8 @@
 #include "aggjkr_kernels.h"
 #include "atom.h"
 #include "comm.h"
+#include "compute.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_aggjkr_stats.h"
 #include "fix_dummy.h"
@@ -107,6 +109,9 @@ PairAggJKR::PairAggJKR(LAMMPS *lmp) : Pair(lmp)
   type_rmin = type_rmax = type_mmin = nullptr;
   adapting = false;
   batch = new ContactBatch;
+  velocities_every_step = false;
+  force_v_step = -1;
+  force_v_nlocal = 0;
 
   // the IDs of the internal fixes: a second aggjkr sub-style of pair_style
   // hybrid gets its own (suffix _2, _3, ...); a single instance keeps the
@@ -241,12 +246,20 @@ void PairAggJKR::check_threads_and_cores()
     if (strncmp(name, &names[(size_t) p * MPI_MAX_PROCESSOR_NAME], MPI_MAX_PROCESSOR_NAME) == 0)
       ranks_here++;
   const int online = (int) std::thread::hardware_concurrency();
-  // the ranks of an oversubscribed node report it, with that node's numbers
-  if (online > 0 && ranks_here * nthreads > online)
-    error->one(FLERR,
-               "Pair aggjkr (check_cores yes): {} ranks x {} OpenMP threads on node {} need {} "
-               "cores, but it has {}; use fewer ranks per node or fewer threads",
-               ranks_here, nthreads, name, ranks_here * nthreads, online);
+  // the lowest rank on an oversubscribed node names it, and all ranks stop
+  // together (error->one from several ranks at once lost the message)
+  const int over = (online > 0 && ranks_here * nthreads > online) ? comm->me : comm->nprocs;
+  int first = comm->nprocs;
+  MPI_Allreduce(&over, &first, 1, MPI_INT, MPI_MIN, world);
+  if (first == comm->nprocs) return;
+  int numbers[2] = {ranks_here, online};
+  MPI_Bcast(numbers, 2, MPI_INT, first, world);
+  MPI_Bcast(name, MPI_MAX_PROCESSOR_NAME, MPI_CHAR, first, world);
+  name[MPI_MAX_PROCESSOR_NAME - 1] = '\0';
+  error->all(FLERR,
+             "Pair aggjkr (check_cores yes): {} ranks x {} OpenMP threads on node {} need {} "
+             "cores, but it has {}; use fewer ranks per node or fewer threads",
+             numbers[0], nthreads, name, numbers[0] * nthreads, numbers[1]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -262,6 +275,14 @@ void PairAggJKR::init_style()
 
   if (frictional()) check_friction_setup();
   AggJKRCompat::request_half_history_list(neighbor, this, instance_me);
+  // who re-evaluates contacts after a step: the computes of this run ask
+  // in their init (after this); compute pair/local calls single() at its
+  // dump's steps, which it does not announce
+  velocity_users.clear();
+  force_v_step = -1;
+  velocities_every_step = false;
+  for (int ic = 0; ic < modify->ncompute; ic++)
+    if (utils::strmatch(modify->compute[ic]->style, "^pair/local")) velocities_every_step = true;
   check_threads_and_cores();
 #if !AGGJKR_MODERN_LAMMPS
   // 29Sep2021's fix NEIGH_HISTORY clears the special bits of the neighbor
@@ -351,11 +372,28 @@ void PairAggJKR::init_style()
   delete[] rmax;
   delete[] mmin;
 
+  // a grain as wide as a periodic box would touch itself (and LAMMPS's
+  // communication would build a ghost shell of box lengths / cutoff images
+  // per side: atom_style sphere's default diameter of 1 in SI units in a
+  // box of micrometres exhausts the memory before any message)
+  const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
+  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+  for (int t = 1; t <= ntypes; t++)
+    for (int d = 0; d < 3; d++)
+      if (periodic[d] && 2.0 * type_rmax[t] >= prd[d])
+        error->all(FLERR,
+                   "Pair aggjkr: grains of atom type {} have diameters up to {:.4g}, not less "
+                   "than the periodic box length {:.4g} in {}: a grain would touch its own "
+                   "periodic image. Set the grains' size (atom_style sphere's default diameter "
+                   "is 1 in the current units): 'set group all diameter D' or the data file",
+                   t, 2.0 * type_rmax[t], prd[d], "xyz"[d]);
+
   // Grains that fix pour or fix deposit insert during a run must be covered
   // by the cutoff (their largest radius, as pair granular takes it), and
   // grains that fix adapt resizes make constants cached per type stale:
   // such types get per-contact constants.
   radius_varies.assign(ntypes + 1, 0);
+  style_pair.assign((size_t) (ntypes + 1) * (ntypes + 1), 0);
   adapting = false;
   for (int ifix = 0; ifix < modify->nfix; ifix++) {
     Fix *fix = modify->fix[ifix];
@@ -463,20 +501,34 @@ double PairAggJKR::init_one(int i, int j)
           pair_tangential(i, j, type_rmax[i], type_rmax[j]);
     }
   }
-  // the last pair Pair::init() visits: all type pairs are mixed by now
-  if (i == atom->ntypes && j == atom->ntypes) {
-    check_timestep();
-    // one type has grains, all of one radius: the force loop's fast path
-    int present_types = 0;
-    uniform_type = 0;
-    for (int t = 1; t <= atom->ntypes; t++)
-      if (type_rmax[t] > 0.0) {
-        present_types++;
-        uniform_type = t;
-      }
-    if (present_types != 1 || !fixed_flag[uniform_type][uniform_type]) uniform_type = 0;
-  }
+  style_pair[i * (atom->ntypes + 1) + j] = 1;
   return cut;
+}
+
+/* ----------------------------------------------------------------------
+   after init_one() has seen every type pair of this style: under pair_style
+   hybrid that is not the pair (ntypes, ntypes), which may belong to
+   another sub-style, so the checks that need all pairs run here
+------------------------------------------------------------------------- */
+
+void PairAggJKR::setup()
+{
+  check_timestep();
+  find_uniform_type();
+}
+
+/* one type has grains, all of one radius: the force loop's fast path */
+
+void PairAggJKR::find_uniform_type()
+{
+  int present_types = 0;
+  uniform_type = 0;
+  for (int t = 1; t <= atom->ntypes; t++)
+    if (type_rmax[t] > 0.0) {
+      present_types++;
+      uniform_type = t;
+    }
+  if (present_types != 1 || !fixed_flag[uniform_type][uniform_type]) uniform_type = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -489,6 +541,7 @@ void PairAggJKR::check_timestep()
   double period = BIG;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
+      if (!style_pair[i * (ntypes + 1) + j]) continue;    // another hybrid sub-style's
       // types with grains now (not only grains fix pour will insert)
       if (type_rmin[i] == BIG || type_rmin[j] == BIG || estar[i][j] <= 0.0) continue;
       const Contact c = pair_contact(i, j, type_rmin[i], type_rmin[j]);
@@ -515,6 +568,7 @@ void PairAggJKR::check_timestep()
 void PairAggJKR::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  keep_force_velocities();
   // fix adapt may grow grains past the radius the neighbor cutoff was built for
   if (adapting) check_radii_within_cutoff();
   Tally tally;
@@ -892,17 +946,64 @@ PairAggJKR *PairAggJKR::instance(LAMMPS *lmp, const std::string &who)
   return nullptr;
 }
 
+/* ----------------------------------------------------------------------
+   After the force call of a step the integrator gives the local grains
+   their new velocities, while ghosts keep the ones the forces used until
+   the next step's communication. A contact re-evaluated at the end of the
+   step (compute agg/contact forces yes, single() for compute pair/local)
+   would mix the two, and its damping would depend on the periodic image
+   and the rank count. So at the steps such a compute is invoked on, the
+   local grains' velocities are kept as the forces used them. In a run's
+   setup nothing moves before its output: the velocities in atom->v are
+   the forces' own.
+------------------------------------------------------------------------- */
+
+void PairAggJKR::request_force_velocities(Compute *c)
+{
+  for (const Compute *u : velocity_users)
+    if (u == c) return;
+  velocity_users.push_back(c);
+}
+
+void PairAggJKR::keep_force_velocities()
+{
+  force_v_step = -1;
+  if (update->setupflag) return;
+  bool needed = velocities_every_step;
+  for (Compute *c : velocity_users)
+    if (!needed && c->matchstep(update->ntimestep)) needed = true;
+  if (!needed) return;
+  const int nlocal = atom->nlocal;
+  force_v.resize(3 * (size_t) nlocal);
+  for (int i = 0; i < nlocal; i++)
+    for (int d = 0; d < 3; d++) force_v[3 * i + d] = atom->v[i][d];
+  force_v_nlocal = nlocal;
+  force_v_step = update->ntimestep;
+}
+
+bool PairAggJKR::force_velocities_current() const
+{
+  return update->setupflag || force_v_step == update->ntimestep;
+}
+
+const double *PairAggJKR::force_velocity(int i) const
+{
+  if (i < force_v_nlocal && force_v_step == update->ntimestep) return &force_v[3 * i];
+  return atom->v[i];
+}
+
 /* the JKR and damping force of grains i and j in contact c at centre
-   distance r, from their positions and velocities now (single() and
-   contact_fpair(); the force loop has its vectorised batch) */
+   distance r, from their positions now and the velocities the step's
+   forces used (single() and contact_fpair(); the force loop has its
+   vectorised batch) */
 
 AggJKR::ContactForce PairAggJKR::normal_force(int i, int j, const Contact &c, double r) const
 {
-  double **v = atom->v;
+  const double *vi = force_velocity(i), *vj = force_velocity(j);
   double **x = atom->x;
-  const double delta_rate = -((v[i][0] - v[j][0]) * (x[i][0] - x[j][0]) +
-                              (v[i][1] - v[j][1]) * (x[i][1] - x[j][1]) +
-                              (v[i][2] - v[j][2]) * (x[i][2] - x[j][2])) /
+  const double delta_rate = -((vi[0] - vj[0]) * (x[i][0] - x[j][0]) +
+                              (vi[1] - vj[1]) * (x[i][1] - x[j][1]) +
+                              (vi[2] - vj[2]) * (x[i][2] - x[j][2])) /
       r;
   return AggJKR::contact_force(c, atom->radius[i] + atom->radius[j] - r, delta_rate);
 }

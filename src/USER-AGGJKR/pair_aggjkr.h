@@ -54,6 +54,7 @@ class PairAggJKR : public Pair {
   void coeff(int, char **) override;
   void init_style() override;
   double init_one(int, int) override;
+  void setup() override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   void write_restart_settings(FILE *) override {}
@@ -75,6 +76,13 @@ class PairAggJKR : public Pair {
   // normal force (JKR elastic + damping) of grains i and j in contact, at
   // d = x_i - x_j, over the distance: the force on i is fpair d
   double contact_fpair(int i, int j, double dx, double dy, double dz) const;
+  // compute c re-evaluates contacts at the end of the steps it is invoked
+  // on (its timeflag list): the pair keeps the velocities its forces used
+  // there (called from the compute's init, after the pair's init_style)
+  void request_force_velocities(class Compute *c);
+  // this step's force velocities are kept (or it is a setup, where
+  // atom->v holds them): a re-evaluated contact is what the pair applied
+  bool force_velocities_current() const;
 
  protected:
   Material **pairmat;     // per type pair: (E, nu, gamma, C_D) as given
@@ -96,6 +104,16 @@ class PairAggJKR : public Pair {
   int tangential;      // TangentialModel
   int restart_tangential;    // the model a restart file's contacts carry, -1: none read
   int history_values;        // values per contact in fix NEIGH_HISTORY
+
+  // the local grains' velocities of the last force evaluation, at the
+  // steps a compute re-evaluates contacts (see keep_force_velocities)
+  std::vector<class Compute *> velocity_users;
+  bool velocities_every_step;    // compute pair/local: its steps are not announced
+  std::vector<double> force_v;
+  bigint force_v_step;    // the step they belong to, -1 if none
+  int force_v_nlocal;
+  void keep_force_velocities();
+  const double *force_velocity(int i) const;
 
   // contacts gathered for one vectorised evaluation (aggjkr_contact_batch.h)
   using ContactBatch = AggJKRContactBatch;
@@ -144,6 +162,9 @@ class PairAggJKR : public Pair {
   class FixNeighHistory *fix_history;
   class FixAggJKRStats *fix_stats;
   std::vector<int> radius_varies;    // per type: fix pour/deposit/adapt change radii
+  // per type pair (i * (ntypes + 1) + j): init_one() set it up for this
+  // style (under pair_style hybrid not every pair is this style's)
+  std::vector<char> style_pair;
   bool adapting;                     // a fix adapt exists
   std::string id_history, id_stats;  // IDs of the internal fixes
 
@@ -159,6 +180,7 @@ class PairAggJKR : public Pair {
   AggJKR::Tangential tangential_of(int, int, const AggJKR::Contact &, double, double) const;
   void check_friction_setup();
   void check_timestep();
+  void find_uniform_type();
   void check_threads_and_cores();
   void check_radii_within_cutoff();
   int find_touch(int, int) const;

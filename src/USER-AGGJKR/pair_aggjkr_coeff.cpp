@@ -155,12 +155,14 @@ void PairAggJKR::coeff(int narg, char **arg)
     }
     for (int i = 1; i <= ntypes; i++)
       if (mapped[i]) set_pair(i, i, mat[i]);
-    // unlike types mix from their materials unless set explicitly later
+    // unlike types mix from their materials unless set explicitly later:
+    // setflag stays 0 there, as LAMMPS expects of pairs it mixes (init_one
+    // mixes them; write_data knows that 'pair ii' suffices)
     for (int i = 1; i <= ntypes; i++)
       for (int j = i + 1; j <= ntypes; j++) {
         if (!mapped[i] || !mapped[j]) continue;
         explicit_coeff[i][j] = 0;
-        setflag[i][j] = 1;
+        setflag[i][j] = 0;
       }
     delete[] mat;
     delete[] found;

@@ -37,6 +37,7 @@ PairAggJKROMP::~PairAggJKROMP() = default;
 void PairAggJKROMP::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  keep_force_velocities();
   if (adapting) check_radii_within_cutoff();
 
   const int nall = atom->nlocal + atom->nghost;

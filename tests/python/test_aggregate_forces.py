@@ -41,32 +41,36 @@ pair_style aggjkr
 pair_coeff * * {ice} ice
 """
 MEASURE = READ_SQUEEZED + """{shift}
+fix nve all nve
 compute chunk all chunk/atom molecule
 compute com all com/chunk chunk
 compute cont all agg/contact chunk {R} forces yes
 fix com all ave/time 1 1 1 c_com[*] mode vector file com.txt format " %.17g"
 thermo_style custom step c_cont[1] c_cont[4] c_cont[5]
-dump agg all local 1 aggforces.dump c_cont[1] c_cont[2] c_cont[3] c_cont[4] c_cont[5] &
+dump agg all local {every} aggforces.dump c_cont[1] c_cont[2] c_cont[3] c_cont[4] c_cont[5] &
      c_cont[6] c_cont[7] c_cont[8] c_cont[9]
 dump_modify agg format float %.17g
-dump grains all custom 1 grains.dump id mol fx fy fz
+dump grains all custom {every} grains.dump id mol fx fy fz
 dump_modify grains format float %.17g
-run 0
+run {run}
 print "VALUES $(c_cont[1]) $(c_cont[4]:%.17g) $(c_cont[5])"
 """
 STEPS = 4000     # L_z down by 33%
 
 
-def local_rows(path):
+def last_block(path, item):
+    """The rows of a dump's last snapshot after its 'ITEM: <item>' line."""
     lines = open(path).read().splitlines()
-    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ENTRIES")) + 1
+    start = max(i for i, l in enumerate(lines) if l.startswith("ITEM: " + item)) + 1
     return np.loadtxt(lines[start:], ndmin=2)
 
 
+def local_rows(path):
+    return last_block(path, "ENTRIES")
+
+
 def grain_rows(path):
-    lines = open(path).read().splitlines()
-    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
-    a = np.loadtxt(lines[start:], ndmin=2)
+    a = last_block(path, "ATOMS")
     return a[np.argsort(a[:, 0])]
 
 
@@ -80,21 +84,38 @@ def squeezed(tmp_path_factory, pile10):
     return restart
 
 
-def measure(tmp_path, restart, name, ranks, shift=""):
+def measure(tmp_path, restart, name, ranks, shift="", run=0):
+    """The computes at the end of 'run RUN' (RUN = 0: the restart's state)."""
     w = tmp_path / name
     os.makedirs(w)
-    deck = MEASURE.format(restart=restart, ice=ICE_FILE, R=1.1e-6, shift=shift)
+    deck = MEASURE.format(restart=restart, ice=ICE_FILE, R=1.1e-6, shift=shift, run=run,
+                          every=max(run, 1))
     rc, out = run_lmp(deck, str(w), ranks)
     assert rc == 0, out
     values = [float(x) for x in out.split("VALUES ")[1].split()[:3]]
     # fix ave/time mode vector: a "step rows" line, then "row x y z" rows
-    com = np.array([[float(x) for x in l.split()] for l in open(w / "com.txt")
-                    if not l.startswith("#") and len(l.split()) == 4])
+    # (one block per step: the last one is the run's last step)
+    blocks = []
+    for l in open(w / "com.txt"):
+        if l.startswith("#"):
+            continue
+        if len(l.split()) == 2:
+            blocks.append([])
+        else:
+            blocks[-1].append([float(x) for x in l.split()])
+    com = np.array(blocks[-1])
     return values, local_rows(str(w / "aggforces.dump")), grain_rows(str(w / "grains.dump")), com
 
 
+# Steps into a run, not after read_restart: at the end of a step the local
+# grains hold their new velocities and ghosts the ones the forces used, so
+# a compute that re-evaluated the damping with atom->v would differ here
+# between images and rank counts (and from the grains' forces).
+IN_RUN = 5
+
+
 def test_aggregate_forces_match_the_grain_forces_on_ranks_and_images(tmp_path, squeezed):
-    (n, stress, outside), rows, grains, com = measure(tmp_path, squeezed, "n1", 1)
+    (n, stress, outside), rows, grains, com = measure(tmp_path, squeezed, "n1", 1, run=IN_RUN)
     assert n == len(rows) and n >= 4
     # every aggregate pair in grain contact is in the list (the computes'
     # R = 1.1 r_agg), so the identity below is complete
@@ -129,7 +150,8 @@ def test_aggregate_forces_match_the_grain_forces_on_ranks_and_images(tmp_path, s
     # the same pairs and forces
     for name, ranks, shift in (("n2", 2, ""),
                                ("shift", 1, "run 0 post no\ndisplace_atoms all move 2.3e-6 1.7e-6 0 units box")):
-        (n2, stress2, outside2), rows2, _, _ = measure(tmp_path, squeezed, name, ranks, shift)
+        (n2, stress2, outside2), rows2, _, _ = measure(tmp_path, squeezed, name, ranks, shift,
+                                                       run=IN_RUN)
         assert (n2, outside2) == (n, outside)
         np.testing.assert_array_equal(rows2[:, :2], rows[:, :2])
         np.testing.assert_allclose(rows2[:, 5:9], rows[:, 5:9], rtol=0, atol=1e-9 * scale)
@@ -208,22 +230,39 @@ def test_computes_need_ghost_molecule_ids(compute):
 
 
 def test_rigid_body_rotation():
-    """Aggregate 1 spins as a rigid body: its rigid-body rotation speed is
-    the paper's V_rot. Aggregate 2 breathes (every grain moves radially):
-    all its motion about the centre is vibration, the rigid part is zero."""
+    """Both aggregates are asymmetric (grains at random offsets, no
+    principal axis along x, y or z) and spin about a general axis.
+    Aggregate 1 spins rigidly: V_rot and the rigid-body part both give its
+    kinetic energy about the centre. Aggregate 2 also vibrates, with a
+    velocity field of zero momentum and zero angular momentum about its
+    centre: V_rot holds the vibration, the rigid part only the spin."""
     from conftest import new_lammps
+    rng = np.random.default_rng(7)
     lmp = new_lammps()
     lmp.commands_string(BOX)
-    omega, rho = 2.0e6, 0.5e-6
+    off1 = rng.uniform(-0.5e-6, 0.5e-6, (9, 3))
+    off2 = rng.uniform(-0.5e-6, 0.5e-6, (9, 3))
+    w1 = np.array([1.1e6, -0.7e6, 1.9e6])
+    w2 = np.array([-0.4e6, 1.3e6, 0.8e6])
+    # centres of mass at c1, c2: the offsets about their mean
+    off1 -= off1.mean(axis=0)
+    off2 -= off2.mean(axis=0)
+    # the vibration of aggregate 2: random, less its mean and its rigid part
+    u = rng.normal(0.0, 0.6, (9, 3))
+    u -= u.mean(axis=0)
+    inertia = sum(np.dot(o, o) * np.eye(3) - np.outer(o, o) for o in off2)
+    w_u = np.linalg.solve(inertia, sum(np.cross(o, du) for o, du in zip(off2, u)))
+    u -= np.cross(w_u, off2)
+    assert np.abs(sum(np.cross(o, du) for o, du in zip(off2, u))).max() < 1e-20
+    v1 = np.cross(w1, off1)
+    v2 = np.cross(w2, off2) + u
     c1 = np.array([1e-6, 1e-6, 1.5e-6])
-    # a ring plus two grains on the axis, so the inertia tensor is regular
-    offsets = ring(6, rho) + [(0, 0, 0.3e-6), (0, 0, -0.3e-6)]
-    t = 1
-    for off in offsets:
-        t = add_aggregate(lmp, t, 1, c1, [off], (-omega * off[1], omega * off[0], 0.0))
     c2 = np.array([3e-6, 3e-6, 2.5e-6])
-    for off in offsets:
-        t = add_aggregate(lmp, t, 2, c2, [off], tuple(3e5 * np.array(off)))
+    t = 1
+    for off, v in zip(off1, v1):
+        t = add_aggregate(lmp, t, 1, c1, [off], tuple(v))
+    for off, v in zip(off2, v2):
+        t = add_aggregate(lmp, t, 2, c2, [off], tuple(v))
     lmp.commands_string(f"""
         fix walls all wall/aggjkr zlo 0 zhi 4e-6
         compute chunk all chunk/atom molecule
@@ -233,15 +272,19 @@ def test_rigid_body_rotation():
         """)
     a = array(lmp, "vel", 2, 3)
     v = compute_vector(lmp, "vel")
-    inertia = 0.4 * len(offsets) * MASS * RAGG ** 2
-    krot = 6 * 0.5 * MASS * (omega * rho) ** 2
-    vrot = RAGG * np.sqrt(krot / (0.5 * inertia))
-    assert a[0, 1] == pytest.approx(vrot, rel=1e-9)
-    assert a[0, 2] == pytest.approx(vrot, rel=1e-9)
-    assert a[1, 1] > 0.1 * vrot
-    assert a[1, 2] == pytest.approx(0.0, abs=1e-6 * a[1, 1])
-    assert v[3] == pytest.approx(np.sqrt((a[0, 2] ** 2 + a[1, 2] ** 2) / 2), rel=1e-12)
     lmp.close()
+    # V = r_agg sqrt(K / (I_agg / 2)), I_agg = (2/5) N m r_agg^2
+    i_agg = 0.4 * 9 * MASS * RAGG ** 2
+    speed = lambda K: RAGG * np.sqrt(K / (0.5 * i_agg))
+    K1 = 0.5 * MASS * np.sum(v1 ** 2)
+    K2 = 0.5 * MASS * np.sum(v2 ** 2)
+    K2_spin = 0.5 * MASS * np.sum(np.cross(w2, off2) ** 2)
+    assert K2 > 1.5 * K2_spin            # the vibration is a large part
+    assert a[0, 1] == pytest.approx(speed(K1), rel=1e-9)
+    assert a[0, 2] == pytest.approx(speed(K1), rel=1e-9)
+    assert a[1, 1] == pytest.approx(speed(K2), rel=1e-9)
+    assert a[1, 2] == pytest.approx(speed(K2_spin), rel=1e-9)
+    assert v[3] == pytest.approx(np.sqrt((a[0, 2] ** 2 + a[1, 2] ** 2) / 2), rel=1e-12)
 
 
 def test_aggregate_forces_sh_needs_the_runs_restart_files(tmp_path):
@@ -276,3 +319,68 @@ def test_forces_of_a_frictional_run_say_they_are_normal_only(tmp_path, pile10, t
     table, _ = pile_run.read_forces(str(tmp_path))
     assert len(table["step"]) == 1
     assert pile_run.forces_normal_only(str(tmp_path)) == (tangential == "wada")
+
+
+# two one-grain aggregates that approach at +-2 m/s: inside the box, across
+# its periodic boundary, and on 2 ranks (one grain each)
+APPROACH = """
+units si
+atom_style sphere
+atom_modify map array
+boundary p p p
+{procs}
+region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
+create_box 1 box
+fix mol all property/atom mol ghost yes
+create_atoms 1 single {x1} 0 0
+create_atoms 1 single {x2} 0 0
+set atom 1 mol 1
+set atom 2 mol 2
+set group all diameter 2e-7
+set group all density 917
+set atom 1 vx {v1}
+set atom 2 vx {v2}
+comm_modify vel yes
+neighbor 2e-8 bin
+pair_style aggjkr
+pair_coeff * * {ice} ice
+fix nve all nve
+timestep 2e-11
+compute chunk all chunk/atom molecule
+compute cont all agg/contact chunk 1e-7 forces yes
+compute pl all pair/local dist force
+thermo_style custom step c_cont[1]
+dump agg all local 3 agg.dump c_cont[1] c_cont[2] c_cont[6] c_cont[7] c_cont[8]
+dump_modify agg format float %.17g
+dump pl all local 3 pl.dump c_pl[1] c_pl[2]
+dump_modify pl format float %.17g
+dump grains all custom 3 grains.dump id fx fy fz
+dump_modify grains format float %.17g
+run 3
+"""
+
+
+@pytest.mark.parametrize("where", ["inside", "across_boundary", "two_ranks"])
+def test_in_run_contact_force_is_what_the_pair_applied(tmp_path, where):
+    """At a thermo or dump step inside a run the local grains already hold
+    their new velocities, the ghosts the ones the pair used: compute
+    agg/contact forces yes and compute pair/local (single()) must report
+    the force the pair applied, which is grain 1's force here."""
+    x, v, procs, ranks = 0.99e-7, 2.0, "", 1
+    if where == "across_boundary":     # grain 1 meets grain 2's periodic image
+        x, v = 4.01e-7, -2.0
+    if where == "two_ranks":
+        procs, ranks = "processors 2 1 1", 2
+    deck = APPROACH.format(procs=procs, x1=-x, x2=x, v1=v, v2=-v, ice=ICE_FILE)
+    rc, out = run_lmp(deck, str(tmp_path), ranks)
+    assert rc == 0, out
+    f1 = grain_rows(str(tmp_path / "grains.dump"))[0, 1:4]
+    assert abs(f1[0]) > 1e-8 and abs(f1[1]) < 1e-20
+    agg = local_rows(str(tmp_path / "agg.dump"))
+    assert agg.shape[0] == 1 and tuple(agg[0, :2]) == (1, 2)
+    np.testing.assert_allclose(agg[0, 2:5], f1, rtol=1e-12, atol=1e-12 * abs(f1[0]))
+    # compute pair/local: the distance, and the force's magnitude (positive:
+    # repulsive, here the grains are pushed apart)
+    pl = local_rows(str(tmp_path / "pl.dump"))
+    assert pl.shape[0] == 1 and pl[0, 0] == pytest.approx(2e-7, rel=0.02)
+    assert pl[0, 1] == pytest.approx(abs(f1[0]), rel=1e-12)

@@ -124,6 +124,6 @@ def test_ranks_times_threads_above_the_node(tmp_path):
     cores = os.cpu_count()
     rc, out = run_cores(tmp_path, cores, "check_cores yes", ranks=2)
     assert rc != 0
-    assert f"2 ranks x {cores} OpenMP threads on node" in out and f"it has {cores}" in out
+    assert f"2 ranks x {cores} OpenMP threads on node" in out and f"it has {cores}" in out, (rc, out)
     rc, out = run_cores(tmp_path, cores, "check_cores bogus")
     assert rc != 0 and "check_cores" in out

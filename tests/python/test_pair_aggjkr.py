@@ -328,11 +328,15 @@ run 0
     ("sphere", "", "* * {ice} ice", "comm_modify vel yes"),
     ("sphere", "comm_modify vel yes", "1 1 -7e9 0.25 0.1 0.7", "Young's modulus"),
     ("sphere", "comm_modify vel yes", "1 1 0 0.25 0.1 0.7", "Young's modulus"),
-    ("sphere", "comm_modify vel yes", "1 1 7e9 0.5 0.1 0.7", "Poisson ratio"),
+    ("sphere", "comm_modify vel yes", "1 1 7e9 0.51 0.1 0.7", "Poisson ratio"),
     ("sphere", "comm_modify vel yes", "1 1 7e9 -1.0 0.1 0.7", "Poisson ratio"),
     ("sphere", "comm_modify vel yes", "1 1 7e9 0.25 -0.1 0.7", "surface energy"),
     ("sphere", "comm_modify vel yes", "1 1 7e9 0.25 0.1 -0.7", "damping coefficient"),
     ("sphere", "comm_modify vel yes", "* * {ice} granite", "Material 'granite'"),
+    # atom_style sphere's default diameter, 1 m in SI, in a box of 1 um:
+    # refused before LAMMPS's communication tries ~1e6 periodic images
+    ("sphere", "comm_modify vel yes\nset group all diameter 1.0", "1 1 7e9 0.25 0.1 0.7",
+     "diameters up to 1, not less than the periodic"),
 ])
 def test_bad_input(style, extra, coeff, needle):
     lmp = new_lammps()

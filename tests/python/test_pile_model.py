@@ -27,14 +27,37 @@ def single_csv(path, k=K, Fmax=FMAX, tau=1e-4):
     return str(path)
 
 
+def hand_P_S2(phi_str, r_agg, k, Fmax, Z=None, delta=None):
+    """Stage 2 written out from doc/model.rst sections 6-7 with its literal
+    constants (c2 = 1.2, delta_off = 1.5 r, <Z_str> = (6/0.64) phi_str,
+    <delta_agg> = max(delta_off, 0.5 2 r_agg [1 - (phi_str/0.45)^(-1/3)])),
+    independent of aggjkr.physics.model."""
+    r = 1e-7
+    s = np.asarray(phi_str, dtype=float)
+    Z = 6.0 / 0.64 * s if Z is None else np.asarray(Z, dtype=float)
+    if delta is None:
+        delta = np.maximum(1.5 * r, 0.5 * 2 * r_agg * (1 - (s / 0.45) ** (-1.0 / 3.0)))
+    F = np.clip(k * (delta - 1.5 * r), 0.0, Fmax)
+    return 1.2 * Z * F / (4 * np.pi * r_agg ** 2) * (2 * r_agg - delta) / (2 * r_agg) * s
+
+
 def test_structure_form_and_force_law():
+    """P_S2 from the paper's structure laws and from a pile's own (Z,
+    delta_agg), each against the formula worked out by hand; the force law
+    fitted at one r_agg means k (delta - delta_off) up to F_max there."""
     s = np.linspace(0.5, 1.3, 9)
-    np.testing.assert_allclose(
-        model.P_S2_of_structure(s, model.Z_str(s), model.delta_agg(s, R_AGG), R_AGG),
-        model.P_S2(s, R_AGG), rtol=1e-12)
+    r32 = 32 * P.r
+    np.testing.assert_allclose(model.P_S2(s, r32), hand_P_S2(s, r32, 5.0, 5e-6), rtol=1e-12)
+    # one worked point: Z = 6, delta = 0.1 r_agg at 32 r: F = 5 N/m x 0.17 um
+    # = 0.85 uN, P = 1.2 x 6 x 0.85e-6 / (4 pi (3.2 um)^2) x 0.95 = 45.18 kPa
+    assert model.P_S2_of_structure(1.0, 6.0, 0.1 * r32, r32) == pytest.approx(45182, rel=1e-4)
+    Z, d = np.full(9, 5.0), np.linspace(2, 9, 9) * P.r
+    np.testing.assert_allclose(model.P_S2_of_structure(s, Z, d, R_AGG,
+                                                       model.with_force_law(P, R_AGG, K, FMAX)),
+                               hand_P_S2(s, R_AGG, K, FMAX, Z, d), rtol=1e-12)
     p = model.with_force_law(P, R_AGG, K, FMAX)
-    assert model.k_agg(R_AGG, p) == pytest.approx(K, rel=1e-12)
-    assert model.F_max(R_AGG, p) == pytest.approx(FMAX, rel=1e-12)
+    assert model.aggregate_force(4 * P.r, R_AGG, p) == pytest.approx(K * 2.5 * P.r, rel=1e-12)
+    assert model.aggregate_force(R_AGG, R_AGG, p) == pytest.approx(FMAX, rel=1e-12)
 
 
 def test_force_law_from_single_aggregates(tmp_path):
@@ -47,12 +70,13 @@ def test_force_law_from_single_aggregates(tmp_path):
 
 
 def stage2_run(d, factor, law):
-    """A run whose pressure is factor x P_S2 of the law (the paper's
-    structure laws in its columns)."""
+    """A run whose pressure is factor x P_S2 of the law, from the formula
+    worked out by hand (the paper's structure laws in its columns)."""
     d.mkdir()
     rows = curve_rows()
     s = rows[:, 3] / P.phi_agg
-    P2 = model.P_S2(s, R_AGG, law.params)
+    # written from the hand formula, read back through the package's model
+    P2 = hand_P_S2(s, R_AGG, law.k, law.F)
     rows[:, 4] = rows[:, 5] = factor * P2
     make_run(d, rows)
     return pile_run.PileRun(str(d))

@@ -11,7 +11,7 @@ import pytest
 from aggjkr.physics import jkr
 from conftest import (ICE_FILE, ICE_PAIR, LAMMPS_DATE, R_GRAIN, TWO_GRAINS, compute_vector,
                       fix_vector, force_on, grain_box, jkr_stat, needs_lammps, new_lammps,
-                      roots_force)
+                      roots_force, run_lmp)
 
 D0, FC = ICE_PAIR.delta0, ICE_PAIR.Fc
 
@@ -371,3 +371,140 @@ variable g equal 0.05
 fix soft all adapt 1 pair aggjkr gamma * * v_g
 run 1
 """, "not supported")
+
+
+@pytest.mark.parametrize("add", ["create_atoms", "deposit"])
+def test_grains_added_after_a_delete_keep_no_stale_id(tmp_path, add):
+    """delete_atoms ... compress no (the remedy the ID check names), then a
+    grain added in the freed slot by create_atoms or fix deposit: it is a
+    new atom, not one whose ID changed, and the next run goes on; the
+    grains still in contact keep their state (grains 3-4 pulled into the
+    attractive band still pull)."""
+    mol = tmp_path / "grain.mol"
+    mol.write_text("one grain\n\n1 atoms\n\nCoords\n\n1 0 0 0\n\nTypes\n\n1 1\n\n"
+                   "Diameters\n\n1 2e-7\n\nMasses\n\n1 4.18879e-18\n")
+    adding = {
+        "create_atoms": "create_atoms 1 single 0 -3e-7 0\nset atom 5 diameter 2e-7 density 1000\n",
+        "deposit": ("molecule grain {mol}\nregion slot block -1e-9 1e-9 -3.01e-7 -2.99e-7 "
+                    "-1e-9 1e-9\nfix drop all deposit 1 0 1 12345 region slot mol grain "
+                    "near 1e-9 units box\n").format(mol=mol),
+    }[add]
+    lmp = new_lammps()
+    lmp.commands_string(grain_box(grains=((0, 0, 0), (1.99e-7, 0, 0), (0, 4e-7, 0),
+                                          (1.99e-7, 4e-7, 0))) + f"""
+pair_style aggjkr
+pair_coeff * * {ICE_FILE} ice
+fix nve all nve
+run 0
+group first id 1
+delete_atoms group first compress no
+{adding}
+run 1
+set atom 4 x {2 * R_GRAIN + 0.5 * D0:.17g} vx 0 vy 0 vz 0
+set atom 3 x 0 y 4e-7 z 0 vx 0 vy 0 vz 0
+run 0
+""")
+    natoms = lmp.get_natoms()
+    f4 = force_on(lmp, 4)[0]
+    lmp.close()
+    assert natoms == 4
+    assert f4 == pytest.approx(roots_force(ICE_PAIR, -0.5), rel=1e-6) and f4 < 0
+
+
+def untyped_grain_at_wall(tmp_path, suffix):
+    """A type-2 grain (no aggjkr material: NULL under hybrid) deposited just
+    above the bottom wall during a run: the run stops with a LAMMPS error;
+    with -sf omp the wall's check is in its threaded loop, where an error
+    would abort the process."""
+    mol = tmp_path / "grain.mol"
+    mol.write_text("one grain\n\n1 atoms\n\nCoords\n\n1 0 0 0\n\nTypes\n\n1 2\n\n"
+                   "Diameters\n\n1 2e-7\n\nMasses\n\n1 4.18879e-18\n")
+    deck = grain_box("p p f", types=2, grains=((1, 0, 0, 0),)) + f"""
+pair_style hybrid aggjkr zero 1e-7
+pair_coeff * * aggjkr {ICE_FILE} ice NULL
+pair_coeff 1 2 zero
+pair_coeff 2 2 zero
+fix walls all wall/aggjkr zlo -5e-7 zhi 5e-7
+molecule grain {mol}
+region slot block 2.5e-7 2.6e-7 -1e-9 1e-9 -3.995e-7 -3.994e-7
+fix drop all deposit 1 0 1 12345 region slot mol grain vz -1 -1 near 1e-9 units box
+fix nve all nve
+run 2000
+"""
+    args = ("-sf", "omp", "-pk", "omp", "2") if suffix else ()
+    return run_lmp(deck, str(tmp_path), 1, args=args)
+
+
+def test_grain_without_material_at_the_wall_is_an_error_not_an_abort(tmp_path):
+    """(the plain style: test_workflows.test_wall_stops_a_grain_without_material)"""
+    rc, out = untyped_grain_at_wall(tmp_path, "omp")
+    assert rc not in (-6, 134), "the process aborted:\n" + out[-2000:]
+    errors = [l for l in out.splitlines() if l.startswith("ERROR")]
+    assert rc != 0 and errors, out[-2000:]
+    assert "of atom type 2 reached a wall" in errors[-1]
+
+
+@pytest.mark.parametrize("aggjkr_type", [1, 2])
+def test_timestep_is_checked_under_hybrid_on_any_type(aggjkr_type):
+    """dt = 1e-9 s gives about one step per contact period; the warning
+    comes whichever type the aggjkr sub-style has (the check ran only at
+    the pair (ntypes, ntypes))."""
+    names = "ice NULL" if aggjkr_type == 1 else "NULL ice"
+    other = 3 - aggjkr_type
+    with tempfile.TemporaryDirectory() as d:
+        log = os.path.join(d, "log.lammps")
+        lmp = new_lammps(log)
+        lmp.commands_string(grain_box(types=2, grains=(
+            (aggjkr_type, 0, 0, 0), (aggjkr_type, 1.99e-7, 0, 0), (other, 0, 3e-7, 0))) + f"""
+pair_style hybrid aggjkr zero 1e-7
+pair_coeff * * aggjkr {ICE_FILE} {names}
+pair_coeff 1 2 zero
+pair_coeff {other} {other} zero
+timestep 1e-9
+run 0
+""")
+        lmp.close()
+        text = open(log).read()
+    assert "pair aggjkr: timestep 1e-09 resolves the period" in text
+
+
+def test_write_data_of_mixed_types_does_not_warn(tmp_path):
+    """Two types from the material file, the unlike pair mixed: write_data's
+    default 'pair ii' holds all a reader needs, so LAMMPS has nothing to
+    warn about; read back, the unlike contact has the same force."""
+    data = str(tmp_path / "two.data")
+    with tempfile.TemporaryDirectory() as d:
+        log = os.path.join(d, "log.lammps")
+        lmp = new_lammps(log)
+        lmp.commands_string(grain_box(types=2, grains=((1, 0, 0, 0), (2, 1.99e-7, 0, 0))) + f"""
+pair_style aggjkr
+pair_coeff * * {ICE_FILE} ice ice
+run 0
+write_data {data}
+""")
+        f_before = force_on(lmp, 2)[0]
+        lmp.close()
+        text = open(log).read()
+    assert "Not all mixed pair coeffs" not in text
+    lmp = new_lammps()
+    lmp.commands_string(f"units si\natom_style sphere\natom_modify map array\n"
+                        f"pair_style aggjkr\nread_data {data}\ncomm_modify vel yes\n"
+                        "neighbor 2e-8 bin\ntimestep 1e-11\nrun 0\n")
+    f_after = force_on(lmp, 2)[0]
+    lmp.close()
+    assert f_after == f_before and abs(f_before) > 1e-9
+
+
+def test_poisson_ratio_one_half_is_accepted_and_above_refused():
+    """nu = 0.5 (incompressible): E* = E / (2 (1 - nu^2)) stays finite, and
+    the force is the JKR law of that contact; nu > 0.5 is refused."""
+    lmp = new_lammps()
+    lmp.commands_string(grain_box(grains=((0, 0, 0), (1.99e-7, 0, 0))) +
+                        "pair_style aggjkr\npair_coeff 1 1 7e9 0.5 0.1 0.7168\nrun 0\n")
+    f = force_on(lmp, 2)[0]
+    lmp.close()
+    contact = jkr.Contact.pair(R_GRAIN, 7e9, 0.5, 0.1, 0.7168)
+    assert contact.delta0 != pytest.approx(ICE_PAIR.delta0, rel=1e-3)    # E* moved
+    assert f == pytest.approx(roots_force(contact, (2e-7 - 1.99e-7) / contact.delta0), rel=1e-9)
+    raises(TWO_GRAINS + "pair_style aggjkr\npair_coeff 1 1 7e9 0.51 0.1 0.7168\n",
+           "Poisson ratio nu = 0.51 must lie in (-1, 0.5]")

@@ -4,8 +4,10 @@ numbers (the second robustness review): each now works, or stops with an
 error that names the cause and the remedy."""
 import os
 import subprocess
+import tempfile
 
 import numpy as np
+import pytest
 
 from conftest import (BIN, ICE_FILE, ICE_WALL, R_GRAIN, force_on, grain_box, needs_lammps,
                       new_lammps, run_lmp)
@@ -116,7 +118,7 @@ def test_wall_stops_a_grain_without_material(tmp_path):
            f"molecule grain {mol}\nregion low block -2e-7 2e-7 -2e-7 2e-7 9e-8 9.5e-8\n"
            "fix w all wall/aggjkr zlo 0 zhi 9e-7 squeeze none\nfix nve all nve\n"
            "fix dep all deposit 1 0 1 4711 region low mol grain\nrun 10\n",
-           "a grain of atom type 2 reached a wall")
+           "of atom type 2 reached a wall")
 
 
 def test_two_aggjkr_instances_under_hybrid_name_the_cause():
@@ -131,14 +133,14 @@ def test_two_aggjkr_instances_under_hybrid_name_the_cause():
 
 def test_single_follows_special_bonds():
     """compute pair/local reports what the pair applies: nothing for a
-    bonded pair whose special_bonds lj factor is 0. (On LAMMPS 29Sep2021
-    the force loop gives no force but compute pair/local, through
-    compute reduce, still reported one in this test: not understood, so
-    that part is checked on newer LAMMPS only.)"""
+    bonded pair whose special_bonds lj factor is 0. With coul 1 LAMMPS
+    keeps the pair in the neighbour list (lj 0 and coul 0 would drop it,
+    and single() would never be asked), so the pair and single() must
+    exclude it themselves; lj 0.5 keeps it interacting in full (special
+    factors do not scale a contact). LAMMPS 29Sep2021 refuses lj 0 with coul
+    1, since its fix NEIGH_HISTORY drops the special bits."""
     from conftest import LAMMPS_DATE
-    modern = LAMMPS_DATE >= 20230802
-    lmp = new_lammps()
-    lmp.commands_string(f"""
+    deck = f"""
 units si
 atom_style hybrid sphere bond
 atom_modify map array
@@ -156,16 +158,27 @@ bond_coeff 1
 pair_style aggjkr
 pair_coeff * * {ICE_FILE} ice
 compute pl all pair/local force
-compute sum all reduce sum c_pl {"inputs local" if modern else ""}
+compute sum all reduce sum c_pl inputs local
 thermo_style custom step c_sum
-run 0
-""")
+create_bonds single/bond 1 1 2
+"""
+    if LAMMPS_DATE < 20230802:
+        with tempfile.TemporaryDirectory() as d:
+            log = os.path.join(d, "log.lammps")
+            lmp = new_lammps(log)
+            with pytest.raises(Exception):
+                lmp.commands_string(deck + "special_bonds lj 0 1 1 coul 1 1 1\nrun 0\n")
+            lmp.close()
+            assert "cannot exclude bonded pairs with special_bonds lj 0" in open(log).read()
+        return
     from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR
-    assert abs(force_on(lmp, 2)[0]) > 1e-9
-    f_free = lmp.extract_compute("sum", LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR)
-    assert abs(f_free) > 1e-9
-    lmp.commands_string("special_bonds lj 0 1 1\ncreate_bonds single/bond 1 1 2\nrun 0\n")
+    lmp = new_lammps()
+    lmp.commands_string(deck + "special_bonds lj 0.5 1 1 coul 1 1 1\nrun 0\n")
+    f_half = force_on(lmp, 2)[0]
+    assert abs(f_half) > 1e-9
+    assert lmp.extract_compute("sum", LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR) == pytest.approx(
+        abs(f_half), rel=1e-12)
+    lmp.commands_string("special_bonds lj 0 1 1 coul 1 1 1\nrun 0\n")
     assert np.allclose(force_on(lmp, 2), 0.0)
-    if modern:
-        assert lmp.extract_compute("sum", LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR) == 0.0
+    assert lmp.extract_compute("sum", LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR) == 0.0
     lmp.close()

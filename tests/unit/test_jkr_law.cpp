@@ -48,8 +48,11 @@ TEST(JKRLaw, Table1ParticleWall)
 
 TEST(JKRLaw, ModulusIsHalfOfRigidWallModulus)
 {
-  // E* = E / (2 (1 - nu^2)) for two bodies of the same material
-  EXPECT_NEAR(reduced_modulus(E, nu, E, nu), E / (2.0 * (1.0 - nu * nu)), 1e-6);
+  // a grain on a rigid body deforms alone: E* = E / (1 - nu^2), 7.4667 GPa
+  // for ice; two like grains share the deformation, which halves it
+  const double rigid = reduced_modulus(E, nu, 1.0e300, 0.3);
+  EXPECT_NEAR(rigid / 1e9, 7.46667, 1e-5);
+  EXPECT_NEAR(reduced_modulus(E, nu, E, nu), 0.5 * rigid, 1e-9 * rigid);
 }
 
 TEST(JKRLaw, BreakConstants)
