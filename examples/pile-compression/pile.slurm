@@ -2,7 +2,7 @@
 # Compress a hierarchical pile across batch-queue limits: each job runs the
 # deck until 10 minutes before its time limit, writes pile.restart.STEP and
 # resubmits itself, until the pile reaches phi_end. Submit once from the
-# run directory:   sbatch pile.slurm
+# run directory:   sbatch --export=ALL,RESUME_TOOLS=/path/to/USER-AGGJKR/tools pile.slurm
 #SBATCH --job-name=pile32
 #SBATCH --ntasks=256
 #SBATCH --cpus-per-task=1
@@ -14,7 +14,12 @@ DECK=${DECK:-in.pile-compression}
 VARS=${VARS:-"-var data pile32.data -var ragg 32 -var tau 2e-4 -var phi_end 0.6"}
 WALLTIME=${WALLTIME:-23:50:00}       # the run stops itself here, leaving time to write
 
-newest=$(ls -1 pile.restart.* 2>/dev/null | sort -t. -k3 -n | tail -1 || true)
+# a job killed at any point (time limit, OOM, scancel, a lost node): the
+# newest restart file LAMMPS reads whole, the outputs cut back to its step.
+# RESUME_TOOLS: the project's tools/ folder (resume.sh)
+. "${RESUME_TOOLS:?set RESUME_TOOLS to the USER-AGGJKR tools/ folder}/resume.sh"
+newest=$(newest_readable_restart . "$LMP")
+if [ -n "$newest" ]; then trim_outputs . "${newest##*.}"; fi
 resume=${newest:+-var restart $newest}
 srun "$LMP" -in "$DECK" $VARS $resume -var walltime "$WALLTIME" -log "log.lammps.$SLURM_JOB_ID"
 

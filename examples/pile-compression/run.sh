@@ -7,7 +7,10 @@
 # another directory). Run it again after an interrupted or time-limited job
 # (AGGJKR_DECK_VARS="-var walltime HH:MM:SS"): it carries on from the newest
 # pile.restart.STEP there and appends to the deck's files. Extra deck
-# variables go in AGGJKR_DECK_VARS; AGGJKR_BOX sets the box side (default 6).
+# variables go in AGGJKR_DECK_VARS; AGGJKR_BOX sets the box side (default 6),
+# AGGJKR_EVERY and AGGJKR_SNAPSHOTS the deck's output and restart intervals
+# (default 2000 and 100000 steps). A job killed at any point resumes from
+# the newest restart file LAMMPS can read, with the outputs cut back to it.
 # Needs the build (./setup.sh build).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -24,8 +27,12 @@ mkdir -p "$out" && cd "$out"
 if [ -e done ]; then
   echo "$out: finished already (remove $out/done to run again)"; exit 0
 fi
-newest=$(ls pile.restart.* 2>/dev/null | sort -t. -k3 -n | tail -1 || true)
+# after a job killed at any point: the newest restart file LAMMPS can read
+# whole, and the outputs cut back to its step (tools/resume.sh)
+. "$top/tools/resume.sh"
+newest=$(newest_readable_restart . "$bin/lmp")
 if [ -n "$newest" ] && [ -s compression.txt ]; then
+  trim_outputs . "${newest##*.}"
   start=(-var restart "$newest")
   log="log.${newest##*.}.lammps"
   echo "resuming from $out/$newest"
@@ -39,7 +46,8 @@ fi
 SECONDS=0
 OMP_NUM_THREADS=1 stdbuf -o0 "${launch[@]}" "$bin/lmp" -in "$here/in.pile-compression" \
   "${start[@]}" -var ragg "$ragg" -var tau "$tau" -var phi_end "$phi_end" \
-  -var every 2000 -var snapshots 100000 -var potentials "$top/potentials" \
+  -var every "${AGGJKR_EVERY:-2000}" -var snapshots "${AGGJKR_SNAPSHOTS:-100000}" \
+  -var potentials "$top/potentials" \
   ${AGGJKR_DECK_VARS:-} -log "$log" > screen.txt 2>&1 || true
 echo "$log: $SECONDS s wall time on $np ranks" >> walltime.txt
 grep -q "Total wall time" "$log" || { tail -5 "$log"; echo "LAMMPS failed, see $out/$log"; exit 1; }

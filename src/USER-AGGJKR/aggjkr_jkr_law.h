@@ -214,6 +214,15 @@ inline double contact_period(const Contact &c, double m_eff)
   return 2.0 * JKR_PI * std::sqrt(m_eff / k0);
 }
 
+/* The rate at which the damping force C_D a d(delta)/dt slows the relative
+   motion of a contact at its equilibrium radius a0, 1/s. An explicit step
+   dt with dt x rate > 2 amplifies the relative velocity at every step; the
+   contact radius grows under compression, so this is a lower bound. */
+inline double damping_rate(const Contact &c, double m_eff)
+{
+  return c.damping * c.a0 / m_eff;
+}
+
 }    // namespace AggJKR
 
 #endif

@@ -42,18 +42,18 @@ constexpr Material ICE{7.0e9, 0.25, 0.1, 0.7168, 8.0e-10};
 inline std::string material_problem(const Material &m)
 {
   std::ostringstream why;
-  if (!(m.E > 0.0))
-    why << "Young's modulus E = " << m.E << " must be > 0";
+  if (!(m.E > 0.0 && std::isfinite(m.E)))
+    why << "Young's modulus E = " << m.E << " must be a finite number > 0";
   else if (!(m.nu > -1.0 && m.nu <= 0.5))    // 0.5: incompressible, E* and G* finite
     why << "Poisson ratio nu = " << m.nu << " must lie in (-1, 0.5]";
-  else if (!(m.gamma > 0.0))
+  else if (!(m.gamma > 0.0 && std::isfinite(m.gamma)))
     why << "surface energy gamma = " << m.gamma
-        << " must be > 0: the JKR law is scaled by the adhesion, and gamma = 0 has no pull-off "
+        << " must be a finite number > 0: the JKR law is scaled by the adhesion, and gamma = 0 has no pull-off "
            "force or equilibrium contact (for contacts without adhesion use pair_style granular "
            "with hertz)";
-  else if (!(m.damping >= 0.0))
-    why << "damping coefficient C_D = " << m.damping << " must be >= 0";
-  else if (!(m.roll_crit >= 0.0))
+  else if (!(m.damping >= 0.0 && std::isfinite(m.damping)))
+    why << "damping coefficient C_D = " << m.damping << " must be a finite number >= 0";
+  else if (!(m.roll_crit >= 0.0 && std::isfinite(m.roll_crit)))
     why << "critical rolling displacement xi_r_crit = " << m.roll_crit
         << " must be >= 0 (0: none given; tangential wada needs > 0, Wada et al. 2007 use "
            "8e-10 m for ice)";

@@ -265,6 +265,7 @@ void FixWallAggJKR::init()
     type_wall[t] = AggJKR::mix(*m, *m);
     type_has_wall[t] = 1;
   }
+  check_damping_step();
 
   // a constant-speed top wall must not pass the bottom one during this run
   if (squeeze == VELOCITY && speed > 0.0 && update->endstep > update->ntimestep) {
@@ -278,6 +279,32 @@ void FixWallAggJKR::init()
                  speed, left);
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   the walls' damping against the timestep, as pair aggjkr checks its own:
+   beyond dt x C_D a0 / m = 2 each step amplifies a grain's velocity
+   against the wall and the run diverges (the grain's mass: a wall does
+   not move)
+------------------------------------------------------------------------- */
+
+void FixWallAggJKR::check_damping_step()
+{
+  double rate = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit) || !type_has_wall[atom->type[i]]) continue;
+    const Contact c = wall_contact(atom->type[i], atom->radius[i]);
+    rate = MAX(rate, AggJKR::damping_rate(c, atom->rmass[i]));
+  }
+  double rate_all = 0.0;
+  MPI_Allreduce(&rate, &rate_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (update->dt * rate_all > 2.0)
+    error->all(FLERR,
+               "Fix wall/aggjkr {}: the walls' damping slows a grain at a rate C_D a0 / m = "
+               "{:.4g} /s; with timestep {:.4g} (dt x rate = {:.3g} > 2) each step amplifies "
+               "the grain's velocity against the wall and the run diverges: lower C_D or the "
+               "timestep",
+               id, rate_all, update->dt, update->dt * rate_all);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -157,6 +157,7 @@ class FixWallAggJKR : public Fix {
   void reduce();
   void apply_walls(bool step_taken);
   void check_grains_inside();
+  void check_damping_step();
 };
 
 }    // namespace LAMMPS_NS

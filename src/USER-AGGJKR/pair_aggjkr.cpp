@@ -538,7 +538,8 @@ void PairAggJKR::find_uniform_type()
 void PairAggJKR::check_timestep()
 {
   const int ntypes = atom->ntypes;
-  double period = BIG;
+  double period = BIG, rate = 0.0;
+  int rate_i = 0, rate_j = 0;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
       if (!style_pair[i * (ntypes + 1) + j]) continue;    // another hybrid sub-style's
@@ -547,12 +548,25 @@ void PairAggJKR::check_timestep()
       const Contact c = pair_contact(i, j, type_rmin[i], type_rmin[j]);
       const double meff = type_mmin[i] * type_mmin[j] / (type_mmin[i] + type_mmin[j]);
       period = MIN(period, AggJKR::contact_period(c, meff));
+      if (AggJKR::damping_rate(c, meff) > rate) {
+        rate = AggJKR::damping_rate(c, meff);
+        rate_i = i;
+        rate_j = j;
+      }
       // the sliding spring is stiffer than the normal one and moves less mass
       if (frictional())
         period = MIN(period, AggJKR::sliding_period(
                                  pair_tangential(i, j, type_rmin[i], type_rmin[j]), meff));
     }
   if (period == BIG) return;
+  // the damping alone: beyond dt x rate = 2 every step amplifies the
+  // contact's relative velocity, and the run ends in NaN
+  if (update->dt * rate > 2.0)
+    error->all(FLERR,
+               "pair aggjkr: the damping of types {} {} slows a contact at a rate C_D a0 / m* = "
+               "{:.4g} /s; with timestep {:.4g} (dt x rate = {:.3g} > 2) each step amplifies the "
+               "contact's relative velocity and the run diverges: lower C_D or the timestep",
+               rate_i, rate_j, rate, update->dt, update->dt * rate);
   // one rule: 50 steps per period of the stiffest equilibrium contact
   if (update->dt > period / STEPS_PER_PERIOD && comm->me == 0) {
     error->warning(FLERR,
@@ -569,6 +583,7 @@ void PairAggJKR::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   keep_force_velocities();
+  if (update->setupflag) check_overlaps();
   // fix adapt may grow grains past the radius the neighbor cutoff was built for
   if (adapting) check_radii_within_cutoff();
   Tally tally;
@@ -1017,6 +1032,48 @@ double PairAggJKR::contact_fpair(int i, int j, double dx, double dy, double dz) 
       : pair_contact(itype, jtype, atom->radius[i], atom->radius[j]);
   const AggJKR::ContactForce cf = normal_force(i, j, c, r);
   return (cf.elastic + cf.damping) / r;
+}
+
+/* ----------------------------------------------------------------------
+   at the setup of a run: no pair of grains overlaps by more than half
+   their diameters. There no contact law holds, and grains at one place
+   (a data file with a grain twice) have no direction between them: the
+   run would go on in NaN. A run itself cannot bring grains this close.
+------------------------------------------------------------------------- */
+
+void PairAggJKR::check_overlaps()
+{
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  tagint worst[2] = {0, 0};
+  double worst_ratio = 0.5;    // centre distance over r_i + r_j: the closest pair below 0.5
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double r = sqrt(dx * dx + dy * dy + dz * dz);
+      const double ratio = r / (radius[i] + radius[j]);
+      if (ratio < worst_ratio) {
+        worst_ratio = ratio;
+        worst[0] = MIN(atom->tag[i], atom->tag[j]);
+        worst[1] = MAX(atom->tag[i], atom->tag[j]);
+      }
+    }
+  }
+  struct {
+    double ratio;
+    int rank;
+  } mine{worst_ratio, comm->me}, least{0.0, 0};
+  MPI_Allreduce(&mine, &least, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  if (least.ratio >= 0.5) return;
+  MPI_Bcast(worst, 2, MPI_LMP_TAGINT, least.rank, world);
+  error->all(FLERR,
+             "Pair aggjkr: grains {} and {} overlap by more than half their diameters (centre "
+             "distance {:.3g} of the sum of radii), where no contact law holds (two grains at "
+             "one place in a data file?): move or delete one of them",
+             worst[0], worst[1], least.ratio);
 }
 
 /* ----------------------------------------------------------------------

@@ -183,6 +183,7 @@ class PairAggJKR : public Pair {
   void find_uniform_type();
   void check_threads_and_cores();
   void check_radii_within_cutoff();
+  void check_overlaps();
   int find_touch(int, int) const;
   AggJKR::ContactForce normal_force(int i, int j, const AggJKR::Contact &, double r) const;
 };

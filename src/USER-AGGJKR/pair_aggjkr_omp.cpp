@@ -15,6 +15,7 @@
 #include "comm.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "update.h"
 #include "suffix.h"
 
 #include "omp_compat.h"
@@ -38,6 +39,7 @@ void PairAggJKROMP::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   keep_force_velocities();
+  if (update->setupflag) check_overlaps();
   if (adapting) check_radii_within_cutoff();
 
   const int nall = atom->nlocal + atom->nghost;

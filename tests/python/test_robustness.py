@@ -508,3 +508,31 @@ def test_poisson_ratio_one_half_is_accepted_and_above_refused():
     assert f == pytest.approx(roots_force(contact, (2e-7 - 1.99e-7) / contact.delta0), rel=1e-9)
     raises(TWO_GRAINS + "pair_style aggjkr\npair_coeff 1 1 7e9 0.51 0.1 0.7168\n",
            "Poisson ratio nu = 0.51 must lie in (-1, 0.5]")
+
+
+# ---------------------------------------------------------------- found by tests/faults/fuzz_input.py
+
+def test_grains_at_one_place_are_refused():
+    """A grain twice at one centre (a data file with a line repeated):
+    no direction between them, and the run went on in NaN."""
+    raises(grain_box(grains=((0, 0, 0), (0, 0, 0), (1.99e-7, 0, 0))) +
+           f"pair_style aggjkr\npair_coeff * * {ICE_FILE} ice\nrun 0\n",
+           "grains 1 and 2 overlap by more than half their diameters")
+
+
+@pytest.mark.parametrize("where", ["pair", "wall"])
+def test_damping_that_diverges_at_this_timestep_is_refused(where):
+    """C_D = 1e10 kg/m/s: the damping alone takes a contact's relative
+    velocity past -1 x itself in one step of 10 ps (dt x C_D a0 / m* > 2),
+    and the run went on in NaN; C_D = 10 (dt x rate = 0.5-0.6) runs."""
+    pair = ("pair_coeff 1 1 7e9 0.25 0.1 {cd}" if where == "pair"
+            else f"pair_coeff * * {ICE_FILE} ice")
+    wall = "fix w all wall/aggjkr zlo -5e-7 zhi 5e-7" + (
+        " material 7e9 0.25 0.1 {cd}" if where == "wall" else "")
+    deck = grain_box("p p f", grains=((0, 0, -3.99e-7), (1.99e-7, 0, -3.99e-7))) + \
+        f"pair_style aggjkr\n{pair}\n{wall}\nfix nve all nve\nrun 10\n"
+    raises(deck.format(cd="1e10"), "each step amplifies")
+    lmp = new_lammps()
+    lmp.commands_string(deck.format(cd="10"))
+    assert np.isfinite(force_on(lmp, 2)).all()
+    lmp.close()

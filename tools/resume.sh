@@ -1,0 +1,65 @@
+# Sourced by the scripts that resume a pile run (bash): where to resume
+# from after a job was killed, and the outputs cut back to that point.
+#   . "$top/tools/resume.sh"
+#   restart=$(newest_readable_restart RUNDIR LMP)   # "" if there is none
+#   trim_outputs RUNDIR STEP
+# A job killed between two restart writes (walltime, OOM, scancel, a lost
+# node) has written rows past its last restart file, which the resumed run
+# writes again; one killed during write_restart leaves a truncated file
+# that read_restart refuses ("Incomplete or corrupted LAMMPS restart file").
+
+# The newest pile.restart.STEP in RUNDIR that LAMMPS reads to its end; a
+# newer one it cannot read is renamed FILE.incomplete, with a message.
+newest_readable_restart() {
+  local run=$1 lmp=$2 f
+  for f in $(ls "$run" | grep -E '^pile\.restart\.[0-9]+$' | sort -t. -k3 -nr); do
+    if OMP_NUM_THREADS=1 "$lmp" -nocite -log none -screen none -var f "$run/$f" \
+        -in <(echo 'read_restart ${f}') > /dev/null 2>&1; then
+      echo "$f"
+      return 0
+    fi
+    echo "resume: $run/$f cannot be read to its end (a job killed while writing it):" \
+      "renamed $f.incomplete, trying the previous one" >&2
+    mv "$run/$f" "$run/$f.incomplete"
+  done
+  return 0
+}
+
+# Cut the deck's appended outputs in RUNDIR back to the rows at or before
+# STEP (and drop a last row or block cut short by the kill): ave/time files
+# with one row per step (compression.txt, totals.txt) or a block per step
+# (angles.txt, section.txt), and dump local blocks (contacts.dump).
+trim_outputs() {
+  local run=$1 step=$2 f tmp
+  for f in compression.txt totals.txt; do
+    [ -f "$run/$f" ] || continue
+    tmp="$run/.$f.trim"
+    awk -v s="$step" '/^#/ {print; next}
+      { if (nf == 0) nf = NF; if (NF == nf && $1 + 0 <= s) print }' "$run/$f" > "$tmp"
+    mv "$tmp" "$run/$f"
+  done
+  for f in angles.txt section.txt; do
+    [ -f "$run/$f" ] || continue
+    tmp="$run/.$f.trim"
+    awk -v s="$step" '
+      function flush() { if (n > 0 && got == want && bstep + 0 <= s) printf "%s", block; block = ""; n = 0 }
+      /^#/ {print; next}
+      NF == 2 && got == want { flush(); bstep = $1; want = $2; got = 0; block = $0 "\n"; n = 1; next }
+      { block = block $0 "\n"; got++ }
+      END { flush() }' "$run/$f" > "$tmp"
+    mv "$tmp" "$run/$f"
+  done
+  for f in contacts.dump; do
+    [ -f "$run/$f" ] || continue
+    tmp="$run/.$f.trim"
+    awk -v s="$step" '
+      function flush() { if (n > 0 && rows == want && bstep + 0 <= s) printf "%s", block; block = ""; n = 0 }
+      /^ITEM: TIMESTEP/ { flush(); block = $0 "\n"; n = 1; getline; bstep = $1; block = block $0 "\n";
+                          want = -1; rows = 0; inrows = 0; next }
+      /^ITEM: NUMBER OF ENTRIES/ { block = block $0 "\n"; getline; want = $1; block = block $0 "\n"; next }
+      /^ITEM: ENTRIES/ { block = block $0 "\n"; inrows = 1; next }
+      { block = block $0 "\n"; if (inrows) rows++ }
+      END { flush() }' "$run/$f" > "$tmp"
+    mv "$tmp" "$run/$f"
+  done
+}
