@@ -15,7 +15,8 @@ jobs=${JOBS:-$(nproc)}
 
 packages=(build-essential cmake ccache dpkg-dev xz-utils coreutils
   libopenmpi-dev openmpi-bin libfftw3-dev python3-dev python3-numpy python3-scipy
-  python3-matplotlib python3-pytest libgtest-dev libgmock-dev)
+  python3-matplotlib python3-pytest python3-pip python3-setuptools python3-wheel
+  libgtest-dev libgmock-dev)
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"

@@ -45,3 +45,17 @@ foreach(t ${py_tests})
   set_tests_properties(python.${n} PROPERTIES LABELS python
     ENVIRONMENT "PYTHONPATH=${AGGJKR_PYTHON_DIR};AGGJKR_LMP=${AGGJKR_LMP};AGGJKR_MPIRUN=${MPIRUN};AGGJKR_BIN=${AGGJKR_BIN_DIR};AGGJKR_ROOT=${PROJECT_SOURCE_DIR};AGGJKR_PLUGIN=$<TARGET_FILE:aggjkrplugin>;AGGJKR_LAMMPS_PRISTINE=${AGGJKR_LAMMPS_PRISTINE};AGGJKR_LAMMPS_DATE=${AGGJKR_LAMMPS_DATE};OMP_NUM_THREADS=1")
 endforeach()
+
+# faults (label "faults"): the kill-and-resume harness with a few kills and
+# a fixed-seed sample of 200 decks of the input fuzzer; the long versions
+# (50 kills, 2000 decks) are run by hand (tests/faults/README.md)
+add_test(NAME faults.kill_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/kill-resume.sh 5 1
+          ${CMAKE_CURRENT_BINARY_DIR}/work/kill-resume)
+set_tests_properties(faults.kill_resume PROPERTIES LABELS faults
+  ENVIRONMENT "AGGJKR_BIN=${AGGJKR_BIN_DIR};AGGJKR_MPIRUN=${MPIRUN}")
+add_test(NAME faults.fuzz_input
+  COMMAND ${AGGJKR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/faults/fuzz_input.py
+          --lmp ${AGGJKR_LMP} --builder ${AGGJKR_BIN_DIR}/aggjkr-build
+          --potentials ${PROJECT_SOURCE_DIR}/potentials -n 200 --seed 1)
+set_tests_properties(faults.fuzz_input PROPERTIES LABELS faults)

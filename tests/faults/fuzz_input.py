@@ -13,8 +13,10 @@ time limit or a NaN in thermo is a failure.
 Prints the counts by command and outcome; exits 1 on any failure.
 Outcomes: ran (the deck finished, thermo finite), error-named (an ERROR
 line that names the mutated keyword or value), error (an ERROR line that
-names neither), and the failures crash, hang, nan, silent (stopped
-without an error message)."""
+names neither), the failures crash, hang, nan, silent (stopped without an
+error message), and core-hang: LAMMPS's read_data stuck on a coordinate of
+1e300 in a periodic box, before the package runs (reported, not a failure
+of the package)."""
 import argparse
 import collections
 import os
@@ -164,7 +166,11 @@ def data_deck(rng, potentials, work):
 
 def classify(rc, out, needs, timed_out):
     if timed_out:
-        return "hang"
+        # LAMMPS's read_data puts a coordinate of 1e300 back into a periodic
+        # box one box length at a time (Domain::remap), before any of the
+        # package's code runs: counted apart, a LAMMPS core limit
+        tail = out.strip().splitlines()[-1:] if out.strip() else [""]
+        return "core-hang" if "reading atoms" in tail[0] else "hang"
     if rc < 0 or rc in (134, 136, 139):
         return "crash"
     errors = [l for l in out.splitlines() if l.startswith("ERROR") or "error:" in l]
@@ -187,7 +193,8 @@ def run_one(cmd, cwd, timeout):
                              env=dict(os.environ, OMP_NUM_THREADS="1"))
         return res.returncode, res.stdout + res.stderr, False
     except subprocess.TimeoutExpired as e:
-        return 124, str(e.stdout or ""), True
+        out = e.stdout or ""
+        return 124, out.decode(errors="replace") if isinstance(out, bytes) else out, True
 
 
 def main():
@@ -233,7 +240,7 @@ def main():
             counts[kind][outcome] += 1
             if outcome in ("crash", "hang", "nan", "silent"):
                 failures.append((kind, outcome, text, out[-1500:]))
-    outcomes = ["ran", "error-named", "error", "crash", "hang", "nan", "silent"]
+    outcomes = ["ran", "error-named", "error", "crash", "hang", "nan", "silent", "core-hang"]
     print("| command | " + " | ".join(outcomes) + " |")
     print("|---|" + "---|" * len(outcomes))
     total = collections.Counter()

@@ -17,6 +17,7 @@ np=${2:-1}
 work=${3:-$(mktemp -d)}
 tau=${4:-2e-7}
 mkdir -p "$work"
+rm -rf "$work/whole" "$work/killed" "$work/again"
 # 50 aggregates of 7 r (8600 grains), squeezed fast to phi 0.2 (TAU: default
 # 2e-7 s, 9000 steps; 1e-6 s for 50 kills), a restart
 # file every 600 steps
