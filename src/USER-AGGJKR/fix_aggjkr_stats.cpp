@@ -10,20 +10,29 @@
 #include "comm.h"
 #include "error.h"
 #include "memory.h"
+#include "update.h"
 
 #include <cstring>
+#include <limits>
 
 using namespace LAMMPS_NS;
 
+// per atom in exchange and restart: the ID seen, the force velocities, the
+// end-of-step velocities
+static constexpr int PER_ATOM = 1 + 2 * FixAggJKRStats::VELOCITIES;
+
 FixAggJKRStats::FixAggJKRStats(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), id_seen(nullptr)
+    Fix(lmp, narg, arg), force_velocities(nullptr), force_step(-1), id_seen(nullptr),
+    end_velocities(nullptr), carried(false), prepared(false), saved_v(nullptr),
+    saved_omega(nullptr)
 {
   restart_global = 1;
   restart_peratom = 1;
   // grains that create_atoms, fix deposit or fix pour add get no ID of an
   // atom that held their slot before (set_arrays), so the ID check passes
   create_attribute = 1;
-  maxexchange = 1;
+  maxexchange = PER_ATOM;
+  comm_forward = VELOCITIES;
   for (double &t : totals) t = 0.0;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -36,6 +45,8 @@ FixAggJKRStats::~FixAggJKRStats()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(id_seen);
+  memory->destroy(force_velocities);
+  memory->destroy(end_velocities);
 }
 
 void FixAggJKRStats::check_ids_unchanged()
@@ -59,35 +70,66 @@ void FixAggJKRStats::check_ids_unchanged()
 void FixAggJKRStats::grow_arrays(int nmax)
 {
   memory->grow(id_seen, nmax, "aggjkr/stats:id_seen");
+  memory->grow(force_velocities, nmax, VELOCITIES, "aggjkr/stats:force_velocities");
+  memory->grow(end_velocities, nmax, VELOCITIES, "aggjkr/stats:end_velocities");
 }
 
 void FixAggJKRStats::copy_arrays(int i, int j, int /*delflag*/)
 {
   id_seen[j] = id_seen[i];
+  for (int k = 0; k < VELOCITIES; k++) {
+    force_velocities[j][k] = force_velocities[i][k];
+    end_velocities[j][k] = end_velocities[i][k];
+  }
 }
 
 void FixAggJKRStats::set_arrays(int i)
 {
   id_seen[i] = 0.0;
+  // a new grain has no velocity to continue from: NaN equals no velocity
+  for (int k = 0; k < VELOCITIES; k++)
+    force_velocities[i][k] = end_velocities[i][k] = std::numeric_limits<double>::quiet_NaN();
 }
 
 int FixAggJKRStats::pack_exchange(int i, double *buf)
 {
   buf[0] = id_seen[i];
-  return 1;
+  for (int k = 0; k < VELOCITIES; k++) {
+    buf[1 + k] = force_velocities[i][k];
+    buf[1 + VELOCITIES + k] = end_velocities[i][k];
+  }
+  return PER_ATOM;
 }
 
 int FixAggJKRStats::unpack_exchange(int nlocal, double *buf)
 {
   id_seen[nlocal] = buf[0];
-  return 1;
+  for (int k = 0; k < VELOCITIES; k++) {
+    force_velocities[nlocal][k] = buf[1 + k];
+    end_velocities[nlocal][k] = buf[1 + VELOCITIES + k];
+  }
+  return PER_ATOM;
 }
+
+/* the restart file holds each grain's velocities at the end of the step
+   it was written at (they are atom->v then, or at a write_restart between
+   runs, what post_run kept) */
 
 int FixAggJKRStats::pack_restart(int i, double *buf)
 {
-  buf[0] = 2.0;    // this fix's values for the atom, the count included
+  buf[0] = 1 + PER_ATOM;    // this fix's values for the atom, the count included
   buf[1] = id_seen[i];
-  return 2;
+  for (int k = 0; k < VELOCITIES; k++) {
+    buf[2 + k] = force_velocities[i][k];
+    buf[2 + VELOCITIES + k] = end_velocities[i][k];
+  }
+  if (update->whichflag) {    // in a run: the end of this step is now
+    for (int k = 0; k < 3; k++) {
+      buf[2 + VELOCITIES + k] = atom->v[i][k];
+      buf[2 + VELOCITIES + 3 + k] = atom->omega_flag ? atom->omega[i][k] : 0.0;
+    }
+  }
+  return 1 + PER_ATOM;
 }
 
 void FixAggJKRStats::unpack_restart(int nlocal, int nth)
@@ -95,22 +137,144 @@ void FixAggJKRStats::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  const int values = static_cast<int>(extra[nlocal][m]) - 1;
+  set_arrays(nlocal);
   id_seen[nlocal] = extra[nlocal][m + 1];
+  // files of format 1 hold the ID only: no velocities to continue from
+  if (values == 1) return;
+  if (values != PER_ATOM)
+    error->one(FLERR, "Pair aggjkr: the restart file's per-atom state has {} values, this "
+               "build reads 1 or {}: it was written by a newer USER-AGGJKR",
+               values, PER_ATOM);
+  for (int k = 0; k < VELOCITIES; k++) {
+    force_velocities[nlocal][k] = extra[nlocal][m + 2 + k];
+    end_velocities[nlocal][k] = extra[nlocal][m + 2 + VELOCITIES + k];
+  }
 }
 
 int FixAggJKRStats::size_restart(int /*nlocal*/)
 {
-  return 2;
+  return 1 + PER_ATOM;
 }
 
 int FixAggJKRStats::maxsize_restart()
 {
-  return 2;
+  return 1 + PER_ATOM;
+}
+
+/* ----------------------------------------------------------------------
+   the velocities of the step's force evaluation (the pair calls this at
+   its start, before the integrator moves them on)
+------------------------------------------------------------------------- */
+
+void FixAggJKRStats::keep_force_velocities(bool spins)
+{
+  double **v = atom->v, **omega = atom->omega;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = 0; k < 3; k++) {
+      force_velocities[i][k] = v[i][k];
+      force_velocities[i][3 + k] = spins ? omega[i][k] : 0.0;
+    }
+  force_step = update->ntimestep;
+}
+
+/* the end of a run: what a next run's setup continues from */
+
+void FixAggJKRStats::post_run()
+{
+  double **v = atom->v, **omega = atom->omega;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = 0; k < 3; k++) {
+      end_velocities[i][k] = v[i][k];
+      end_velocities[i][3 + k] = atom->omega_flag ? omega[i][k] : 0.0;
+    }
+  carried = true;
+}
+
+void FixAggJKRStats::begin_setup()
+{
+  prepared = false;
+}
+
+bool FixAggJKRStats::continuing() const
+{
+  return carried && update->setupflag && force_step == update->ntimestep;
+}
+
+/* per grain: the kept force velocities where its velocity is the one it
+   had at the end of force_step (bit for bit), else its own; then to the
+   ghosts */
+
+void FixAggJKRStats::prepare_continuation()
+{
+  double **v = atom->v, **omega = atom->omega;
+  for (int i = 0; i < atom->nlocal; i++) {
+    bool same = true;
+    for (int k = 0; k < 3; k++) {
+      same = same && v[i][k] == end_velocities[i][k];
+      if (atom->omega_flag) same = same && omega[i][k] == end_velocities[i][3 + k];
+    }
+    if (same) continue;
+    for (int k = 0; k < 3; k++) {
+      force_velocities[i][k] = v[i][k];
+      force_velocities[i][3 + k] = atom->omega_flag ? omega[i][k] : 0.0;
+    }
+  }
+  comm->forward_comm(this);
+  prepared = true;
+}
+
+void FixAggJKRStats::use_force_velocities()
+{
+  if (!prepared) prepare_continuation();
+  // the kept arrays stand in for atom->v and atom->omega, laid out alike
+  // (contiguous rows): copies of the rows, not a pointer swap, so that
+  // nothing holding atom->v's address sees a stale array
+  const int nall = atom->nlocal + atom->nghost;
+  memory->create(saved_v, nall > 0 ? nall : 1, 3, "aggjkr/stats:saved_v");
+  memory->create(saved_omega, nall > 0 ? nall : 1, 3, "aggjkr/stats:saved_omega");
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 3; k++) {
+      saved_v[i][k] = atom->v[i][k];
+      atom->v[i][k] = force_velocities[i][k];
+      if (atom->omega_flag) {
+        saved_omega[i][k] = atom->omega[i][k];
+        atom->omega[i][k] = force_velocities[i][3 + k];
+      }
+    }
+}
+
+void FixAggJKRStats::release_force_velocities()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 3; k++) {
+      atom->v[i][k] = saved_v[i][k];
+      if (atom->omega_flag) atom->omega[i][k] = saved_omega[i][k];
+    }
+  memory->destroy(saved_v);
+  memory->destroy(saved_omega);
+}
+
+int FixAggJKRStats::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                      int * /*pbc*/)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < VELOCITIES; k++) buf[m++] = force_velocities[list[i]][k];
+  return m;
+}
+
+void FixAggJKRStats::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < VELOCITIES; k++) force_velocities[i][k] = buf[m++];
 }
 
 double FixAggJKRStats::memory_usage()
 {
-  return (double) atom->nmax * sizeof(double);
+  return (double) atom->nmax * (1 + 2 * VELOCITIES) * sizeof(double);
 }
 
 int FixAggJKRStats::setmask()
@@ -118,16 +282,18 @@ int FixAggJKRStats::setmask()
   return 0;
 }
 
-/* The totals are preceded by their count, negated: files written before
-   the friction totals were added hold the four older totals only and begin with
-   FORMED, which is never negative. */
+/* Global restart data: a format tag, the step of the kept force
+   velocities, then the totals. Format 2 (-1002 - NTOTALS in the first
+   value) adds the step to format 1 (-NTOTALS), whose files resume without
+   continuing the forces; files of the frictionless first version (which
+   begin with FORMED >= 0, four totals) are refused. */
 
-static constexpr int OLDER_TOTALS = 4;
+static constexpr double FORMAT_2 = -1002.0;
 
 void FixAggJKRStats::write_restart(FILE *fp)
 {
-  const double count = -(double) NTOTALS;
-  AggJKR::write_summed(fp, world, comm->me, &count, 1, totals, NTOTALS);
+  const double head[2] = {FORMAT_2 - NTOTALS, (double) force_step};
+  AggJKR::write_summed(fp, world, comm->me, head, 2, totals, NTOTALS);
 }
 
 void FixAggJKRStats::restart(char *buf)
@@ -135,14 +301,17 @@ void FixAggJKRStats::restart(char *buf)
   double first;
   memcpy(&first, buf, sizeof(double));
   for (double &t : totals) t = 0.0;
-  if (first < 0.0) {
-    const int n = (int) -first;
-    if (n > NTOTALS)
-      error->all(FLERR, "Restart file holds {} pair aggjkr totals, this build knows {}: it was "
-                 "written by a newer USER-AGGJKR", n, (int) NTOTALS);
-    double count;
-    AggJKR::read_summed(buf, comm->me, &count, 1, totals, n);
-  } else {
-    AggJKR::read_summed(buf, comm->me, nullptr, 0, totals, OLDER_TOTALS);
-  }
+  if (first >= 0.0)
+    error->all(FLERR, "Pair aggjkr: the restart file's totals are of the first, frictionless "
+               "version of USER-AGGJKR, which this build does not read: resume with that "
+               "version, or start from a data file");
+  const bool with_step = first <= FORMAT_2;
+  const int n = (int) (with_step ? FORMAT_2 - first : -first);
+  if (n > NTOTALS)
+    error->all(FLERR, "Restart file holds {} pair aggjkr totals, this build knows {}: it was "
+               "written by a newer USER-AGGJKR", n, (int) NTOTALS);
+  double head[2] = {0.0, -1.0};
+  AggJKR::read_summed(buf, comm->me, head, with_step ? 2 : 1, totals, n);
+  force_step = (bigint) head[1];
+  carried = with_step;
 }

@@ -18,6 +18,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_aggjkr_stats.h"
 #include "force.h"
 #include "lammps.h"
 #include "memory.h"
@@ -555,7 +556,14 @@ void FixWallAggJKR::apply_walls(bool step_taken)
 
   // the springs move at the steps of a run, not at its setup
   advancing = step_taken;
+  // a setup that continues a step (after read_restart or the previous
+  // run) evaluates the walls with the velocities of that step's forces,
+  // as pair aggjkr does its contacts (FixAggJKRStats::continuing)
+  FixAggJKRStats *stats = pair ? pair->stats_fix() : nullptr;
+  const bool continuing = !step_taken && stats && stats->continuing();
+  if (continuing) stats->use_force_velocities();
   const WallSums sums = sum_walls(ztop, vtop);
+  if (continuing) stats->release_force_velocities();
   if (sums.untyped) {
     const int itype = sums.untyped_type;
     error->one(FLERR,

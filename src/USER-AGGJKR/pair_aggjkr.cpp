@@ -32,6 +32,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "output.h"
 #include "update.h"
 #include "utils.h"
 
@@ -110,8 +111,6 @@ PairAggJKR::PairAggJKR(LAMMPS *lmp) : Pair(lmp)
   adapting = false;
   batch = new ContactBatch;
   velocities_every_step = false;
-  force_v_step = -1;
-  force_v_nlocal = 0;
 
   // the IDs of the internal fixes: a second aggjkr sub-style of pair_style
   // hybrid gets its own (suffix _2, _3, ...); a single instance keeps the
@@ -279,7 +278,6 @@ void PairAggJKR::init_style()
   // in their init (after this); compute pair/local calls single() at its
   // dump's steps, which it does not announce
   velocity_users.clear();
-  force_v_step = -1;
   velocities_every_step = false;
   for (int ic = 0; ic < modify->ncompute; ic++)
     if (utils::strmatch(modify->compute[ic]->style, "^pair/local")) velocities_every_step = true;
@@ -515,6 +513,7 @@ void PairAggJKR::setup()
 {
   check_timestep();
   find_uniform_type();
+  fix_stats->begin_setup();
 }
 
 /* one type has grains, all of one radius: the force loop's fast path */
@@ -582,13 +581,30 @@ void PairAggJKR::check_timestep()
 void PairAggJKR::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  keep_force_velocities();
-  if (update->setupflag) check_overlaps();
+  const bool continuing = begin_forces();
   // fix adapt may grow grains past the radius the neighbor cutoff was built for
   if (adapting) check_radii_within_cutoff();
   Tally tally;
   contact_loop(0, list->inum, atom->f, atom->torque, *batch, eflag, tally, nullptr);
+  if (continuing) fix_stats->release_force_velocities();
   finish_step(tally);
+}
+
+/* ----------------------------------------------------------------------
+   before a force evaluation (both styles): the velocities that whoever
+   needs them later will find; at a run's setup the overlap check, and the
+   velocities of the step it continues (FixAggJKRStats::continuing), which
+   the caller releases after its loop. Returns whether they are in use.
+------------------------------------------------------------------------- */
+
+bool PairAggJKR::begin_forces()
+{
+  keep_force_velocities();
+  if (!update->setupflag) return false;
+  check_overlaps();
+  if (!fix_stats->continuing()) return false;
+  fix_stats->use_force_velocities();
+  return true;
 }
 
 /* ----------------------------------------------------------------------
@@ -982,28 +998,28 @@ void PairAggJKR::request_force_velocities(Compute *c)
 
 void PairAggJKR::keep_force_velocities()
 {
-  force_v_step = -1;
   if (update->setupflag) return;
-  bool needed = velocities_every_step;
+  const bigint step = update->ntimestep;
+  // a run's last step and a restart step: the next run continues from them
+  bool needed = velocities_every_step || step == update->laststep ||
+      (output->restart_flag && step == output->next_restart);
   for (Compute *c : velocity_users)
-    if (!needed && c->matchstep(update->ntimestep)) needed = true;
-  if (!needed) return;
-  const int nlocal = atom->nlocal;
-  force_v.resize(3 * (size_t) nlocal);
-  for (int i = 0; i < nlocal; i++)
-    for (int d = 0; d < 3; d++) force_v[3 * i + d] = atom->v[i][d];
-  force_v_nlocal = nlocal;
-  force_v_step = update->ntimestep;
+    if (!needed && c->matchstep(step)) needed = true;
+  if (needed) fix_stats->keep_force_velocities(frictional());
 }
 
 bool PairAggJKR::force_velocities_current() const
 {
-  return update->setupflag || force_v_step == update->ntimestep;
+  return update->setupflag || fix_stats->force_step == update->ntimestep;
 }
 
 const double *PairAggJKR::force_velocity(int i) const
 {
-  if (i < force_v_nlocal && force_v_step == update->ntimestep) return &force_v[3 * i];
+  // ghosts: atom->v holds what the step's forces used, except in a setup
+  // that continues a step, whose ghosts received the kept velocities
+  if (fix_stats->force_step == update->ntimestep &&
+      (i < atom->nlocal || fix_stats->ghosts_continue()))
+    return fix_stats->force_velocities[i];
   return atom->v[i];
 }
 

@@ -70,6 +70,8 @@ class PairAggJKR : public Pair {
   bool frictional() const { return tangential == TANGENTIAL_WADA; }
   // the contact flags per neighbor pair (firstflag), for agg/coordination
   class FixNeighHistory *history_fix() const { return fix_history; }
+  // the running totals and the kept force velocities
+  class FixAggJKRStats *stats_fix() const { return fix_stats; }
   // the run's one pair aggjkr (or aggjkr/omp), nullptr if there is none;
   // several instances under pair_style hybrid stop the run, naming 'who'
   static PairAggJKR *instance(class LAMMPS *, const std::string &who);
@@ -105,15 +107,14 @@ class PairAggJKR : public Pair {
   int restart_tangential;    // the model a restart file's contacts carry, -1: none read
   int history_values;        // values per contact in fix NEIGH_HISTORY
 
-  // the local grains' velocities of the last force evaluation, at the
-  // steps a compute re-evaluates contacts (see keep_force_velocities)
+  // the local grains' velocities of the last force evaluation, kept in
+  // fix AGGJKR_STATS at the steps a compute re-evaluates contacts, a run
+  // ends or a restart file is written (see keep_force_velocities)
   std::vector<class Compute *> velocity_users;
   bool velocities_every_step;    // compute pair/local: its steps are not announced
-  std::vector<double> force_v;
-  bigint force_v_step;    // the step they belong to, -1 if none
-  int force_v_nlocal;
   void keep_force_velocities();
   const double *force_velocity(int i) const;
+  bool begin_forces();
 
   // contacts gathered for one vectorised evaluation (aggjkr_contact_batch.h)
   using ContactBatch = AggJKRContactBatch;

@@ -13,6 +13,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "fix_aggjkr_stats.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
@@ -38,8 +39,7 @@ PairAggJKROMP::~PairAggJKROMP() = default;
 void PairAggJKROMP::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  keep_force_velocities();
-  if (update->setupflag) check_overlaps();
+  const bool continuing = begin_forces();
   if (adapting) check_radii_within_cutoff();
 
   const int nall = atom->nlocal + atom->nghost;
@@ -79,6 +79,7 @@ void PairAggJKROMP::compute(int eflag, int vflag)
     reduce_thr(this, eflag, vflag, thr);
   }
 
+  if (continuing) fix_stats->release_force_velocities();
   // counts summed in thread order, so that they do not depend on timing
   Tally tally;
   for (const Tally &t : thread_tally) tally.add(t);

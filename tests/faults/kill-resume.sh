@@ -5,7 +5,9 @@
 #  - no step is missing or repeated in compression.txt, totals.txt,
 #    angles.txt, section.txt and contacts.dump;
 #  - the run reached phi_end;
-#  - the killed run's rows equal those of a run never killed, to round-off.
+#  - the killed run's rows equal those of a run never killed, to round-off;
+#  - its last resume equals a run from the same restart file never killed;
+#  - every restart file cut short was found and set aside.
 #   tests/faults/kill-resume.sh KILLS [NP] [WORKDIR] [TAU]
 # Prints the counts and exits 1 on a failure. CI runs it with a few kills;
 # the figures of the note come from KILLS = 50.
@@ -17,12 +19,12 @@ np=${2:-1}
 work=${3:-$(mktemp -d)}
 tau=${4:-2e-7}
 mkdir -p "$work"
-rm -rf "$work/whole" "$work/killed" "$work/again"
+rm -rf "$work/whole" "$work/killed" "$work/again" "$work"/*.out
 # 50 aggregates of 7 r (8600 grains), squeezed fast to phi 0.2 (TAU: default
 # 2e-7 s, 9000 steps; 1e-6 s for 50 kills), a restart
 # file every 600 steps
 export AGGJKR_EVERY=100 AGGJKR_SNAPSHOTS=600
-run() { AGGJKR_OUT="$1" "$top/examples/pile-compression/run.sh" 7 1 "$tau" "$np" 0.2 > "$1.out" 2>&1; }
+run() { AGGJKR_OUT="$1" "$top/examples/pile-compression/run.sh" 7 1 "$tau" "$np" 0.2 >> "$1.out" 2>&1; }
 export -f run
 export top np tau
 
@@ -56,7 +58,8 @@ while [ ! -e "$work/killed/done" ]; do
   resumes=$((resumes + 1))
   [ $resumes -gt $((kills + 20)) ] && { echo "no progress after $resumes starts"; exit 1; }
 done
-incomplete=$(ls "$work/killed" | grep -c '\.incomplete$' || true)
+# each start reports an unreadable restart file it set aside
+incomplete=$(grep -c "cannot be read to its end" "$work/killed.out" || true)
 
 # steps of each output, in order: none repeated, none missing
 steps() {   # file kind -> one step per line
@@ -80,7 +83,9 @@ for spec in compression.txt:rows totals.txt:rows angles.txt:blocks section.txt:b
 done
 # a resume from a given restart file equals a run from that file never
 # killed: the killed run's last resume against a fresh copy of its start
-last=$(ls "$work/killed" | sed -n 's/^log\.\([0-9]*\)\.lammps$/\1/p' | sort -n | tail -1)
+# (run.sh notes each segment that ended by itself in walltime.txt: the last
+# one is the segment never killed, log.STEP.lammps when it resumed)
+last=$(tail -1 "$work/killed/walltime.txt" | sed -n 's/^log\.\([0-9]*\)\.lammps:.*/\1/p')
 if [ -n "$last" ]; then
   mkdir -p "$work/again"
   cp "$work/killed/pile.restart.$last" "$work/killed/build.txt" "$work/again/"
@@ -99,16 +104,19 @@ print(f"resumed from step {s:.0f} after the last kill, against a run from that f
       f"killed: {len(a)} rows, largest relative difference {d:.2e}")
 sys.exit(0 if d < 1e-12 else 1)
 PY
+else
+  echo "the last segment started afresh (no readable restart file was left)"
 fi
-# against the run never killed: the same steps; the values part at the first
-# resume, since the setup of a resumed run evaluates the damping with the
-# grains' full-step velocities (the run itself used half-step ones)
-/usr/bin/python3 - "$work/whole/compression.txt" "$work/killed/compression.txt" <<'PY'
+# against the run never killed: the resumed run continues each step it
+# resumed from (pair aggjkr's exact continuation), so to round-off, which
+# in compression.txt's 6 significant digits is a last digit at most
+/usr/bin/python3 - "$work/whole/compression.txt" "$work/killed/compression.txt" <<'PY' || rc=1
 import sys, numpy as np
 a, b = (np.loadtxt(f) for f in sys.argv[1:3])
 d = np.abs(a - b).max(axis=0) / (np.abs(a).max(axis=0) + 1e-300)
-print(f"against the run never killed: P_top differs by up to {d[4]:.2e} of its largest value, "
-      f"t, L_z and phi by {d[1:4].max():.1e}")
+print(f"against the run never killed: largest relative difference {d.max():.2e} "
+      f"(P_top {d[4]:.2e}, t, L_z and phi {d[1:4].max():.1e})")
+sys.exit(0 if d.max() < 1e-5 else 1)
 PY
 echo "kills: $killed ($truncated in write_restart), starts: $resumes, restart files found incomplete and set aside: $incomplete"
 [ "$incomplete" -ge "$truncated" ] || { echo "FAILED: $truncated restart files cut short, $incomplete set aside"; rc=1; }

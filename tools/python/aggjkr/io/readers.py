@@ -1,7 +1,6 @@
 # SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """Readers for what the decks write: LAMMPS log thermo blocks, fix print CSV
-files, fix ave/time files; and a helper that runs LAMMPS commands through
-the LAMMPS Python module."""
+files, fix ave/time files."""
 import numpy as np
 
 

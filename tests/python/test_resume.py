@@ -1,0 +1,100 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
+"""A run resumed from a restart file goes on as the run that wrote it: a
+fast squeeze of a pile of 8600 grains on 2 ranks writes a restart file at
+step 400 of a run of 800; read on 1, 2 or 3 ranks, with -sf omp, and with
+friction, the next 400 steps give the same thermo (energies, the walls'
+forces and totals, contact counts, the contact stress of compute
+agg/contact) to round-off. A run's setup evaluates the forces again; with
+the grains' end-of-step velocities instead of the half-step ones the run
+used, the damping made the first resumed step differ by 1e-2 in the top
+wall's force here (pe by 5e-4), and the run diverged from there."""
+import os
+
+import numpy as np
+import pytest
+
+from conftest import BIN, ICE_FILE, run_lmp
+
+SETUP = """
+fix walls all wall/aggjkr zlo 0 zhi $(zhi:%.17g) squeeze exp 2e-7 tangential {tangential} {resume}
+comm_modify vel yes
+neighbor 2e-8 bin
+neigh_modify delay 0 every 1 check yes
+pair_style aggjkr tangential {tangential}
+pair_coeff * * {ice} ice
+compute chunk all chunk/atom molecule
+compute cont all agg/contact chunk 7e-7 forces yes
+compute z all agg/coordination
+compute jkr all pair aggjkr
+variable sigma equal c_cont[4]
+thermo_style custom step pe ke f_walls[1] f_walls[2] f_walls[9] f_walls[10] f_walls[12] &
+             c_jkr[1] c_jkr[4] c_z[1] v_sigma
+thermo_modify format float %.17g norm no
+thermo 50
+fix nve all {nve}
+"""
+FIRST = """units si
+atom_style sphere
+boundary p p f
+atom_modify map array
+fix mol all property/atom mol ghost yes
+read_data {data} fix mol NULL Molecules
+""" + SETUP + """timestep 2e-11
+restart 400 {restart}.*
+run 800
+"""
+RESUME = """units si
+read_restart {restart}.400
+fix mol all property/atom mol ghost yes
+""" + SETUP + """run 400
+"""
+
+
+def thermo(log):
+    """The last thermo block of a log."""
+    lines = open(log).read().splitlines()
+    start = max(i for i, l in enumerate(lines) if l.split()[:1] == ["Step"]) + 1
+    rows = []
+    for l in lines[start:]:
+        if l.startswith("Loop"):
+            break
+        rows.append([float(x) for x in l.split()])
+    return np.array(rows)
+
+
+@pytest.fixture(scope="module")
+def pile7(tmp_path_factory):
+    import subprocess
+    d = tmp_path_factory.mktemp("pile7")
+    path = str(d / "pile7.data")
+    subprocess.run([os.path.join(BIN, "aggjkr-build"), "pile", "--n-agg", "paper", "--box", "6",
+                    "--r-agg", "7", "--seed", "1", "--out", path], check=True,
+                   capture_output=True)
+    return path
+
+
+@pytest.mark.parametrize("tangential", ["none", "wada"])
+def test_resume_on_other_rank_counts_continues_the_run(tmp_path, pile7, tangential):
+    nve = "nve/sphere" if tangential == "wada" else "nve"
+    fill = dict(ice=ICE_FILE, data=pile7, tangential=tangential, nve=nve,
+                restart=str(tmp_path / "pile.restart"))
+    rc, out = run_lmp(FIRST.format(resume="", **fill), str(tmp_path), 2)
+    assert rc == 0, out
+    whole = thermo(str(tmp_path / "log.lammps"))[-9:]
+    assert whole[0, 0] == 400 and whole[-1, 0] == 800
+    # the squeeze is under way: the top wall pushes and contacts change
+    assert abs(whole[:, 4]).max() > 0 and whole[-1, 9] != whole[0, 9]
+    cases = [(1, ()), (3, ()), (2, ("-sf", "omp", "-pk", "omp", "2"))]
+    if tangential == "wada":
+        cases = cases[:1]
+    scale = np.abs(whole).max(axis=0) + 1e-300
+    for ranks, args in cases:
+        w = tmp_path / f"resume-{ranks}{'-omp' if args else ''}"
+        os.makedirs(w)
+        rc, out = run_lmp(RESUME.format(resume="resume yes", **fill), str(w), ranks, args)
+        assert rc == 0, out
+        again = thermo(str(w / "log.lammps"))
+        assert again.shape == whole.shape
+        np.testing.assert_array_equal(again[:, 0], whole[:, 0])
+        diff = (np.abs(again - whole) / scale).max(axis=0)
+        assert diff.max() < 1e-10, (ranks, args, diff)
