@@ -68,6 +68,15 @@ namespace AggJKRCompat {
 #endif
   }
 
+  // forward communication of a fix's per-atom data (owner -> ghost)
+  template <class Comm, class Requester> inline void forward_comm_fix(Comm *comm, Requester *f)
+  {
+#if AGGJKR_MODERN_LAMMPS
+    comm->forward_comm(f);
+#else
+    comm->forward_comm_fix(f);
+#endif
+  }
   // reverse communication of a compute's per-atom data (ghost -> owner)
   template <class Comm, class Requester> inline void reverse_comm_compute(Comm *comm, Requester *c)
   {

@@ -5,6 +5,7 @@
 
 #include "fix_aggjkr_stats.h"
 
+#include "aggjkr_compat.h"
 #include "aggjkr_restart.h"
 #include "atom.h"
 #include "comm.h"
@@ -23,7 +24,7 @@ static constexpr int PER_ATOM = 1 + 2 * FixAggJKRStats::VELOCITIES;
 
 FixAggJKRStats::FixAggJKRStats(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), force_velocities(nullptr), force_step(-1), id_seen(nullptr),
-    end_velocities(nullptr), carried(false), prepared(false), saved_v(nullptr),
+    end_velocities(nullptr), carried(false), armed(false), prepared(false), saved_v(nullptr),
     saved_omega(nullptr)
 {
   restart_global = 1;
@@ -167,13 +168,13 @@ int FixAggJKRStats::maxsize_restart()
    its start, before the integrator moves them on)
 ------------------------------------------------------------------------- */
 
-void FixAggJKRStats::keep_force_velocities(bool spins)
+void FixAggJKRStats::keep_force_velocities()
 {
   double **v = atom->v, **omega = atom->omega;
   for (int i = 0; i < atom->nlocal; i++)
     for (int k = 0; k < 3; k++) {
       force_velocities[i][k] = v[i][k];
-      force_velocities[i][3 + k] = spins ? omega[i][k] : 0.0;
+      force_velocities[i][3 + k] = atom->omega_flag ? omega[i][k] : 0.0;
     }
   force_step = update->ntimestep;
 }
@@ -189,21 +190,30 @@ void FixAggJKRStats::post_run()
       end_velocities[i][3 + k] = atom->omega_flag ? omega[i][k] : 0.0;
     }
   carried = true;
+  armed = prepared = false;
 }
 
 void FixAggJKRStats::begin_setup()
 {
+  armed = true;
   prepared = false;
+}
+
+void FixAggJKRStats::end_setup()
+{
+  armed = prepared = false;
 }
 
 bool FixAggJKRStats::continuing() const
 {
-  return carried && update->setupflag && force_step == update->ntimestep;
+  return carried && armed && update->setupflag && force_step == update->ntimestep;
 }
 
 /* per grain: the kept force velocities where its velocity is the one it
    had at the end of force_step (bit for bit), else its own; then to the
-   ghosts */
+   ghosts as the change from the velocity they hold, which the setup's
+   communication gave them with any shift of a deforming periodic box
+   (fix deform remap v) included */
 
 void FixAggJKRStats::prepare_continuation()
 {
@@ -220,7 +230,7 @@ void FixAggJKRStats::prepare_continuation()
       force_velocities[i][3 + k] = atom->omega_flag ? omega[i][k] : 0.0;
     }
   }
-  comm->forward_comm(this);
+  AggJKRCompat::forward_comm_fix(comm, this);
   prepared = true;
 }
 
@@ -260,16 +270,23 @@ int FixAggJKRStats::pack_forward_comm(int n, int *list, double *buf, int /*pbc_f
                                       int * /*pbc*/)
 {
   int m = 0;
-  for (int i = 0; i < n; i++)
-    for (int k = 0; k < VELOCITIES; k++) buf[m++] = force_velocities[list[i]][k];
+  for (int i = 0; i < n; i++) {
+    const int j = list[i];
+    for (int k = 0; k < 3; k++) buf[m++] = force_velocities[j][k] - atom->v[j][k];
+    for (int k = 0; k < 3; k++)
+      buf[m++] = force_velocities[j][3 + k] - (atom->omega_flag ? atom->omega[j][k] : 0.0);
+  }
   return m;
 }
 
 void FixAggJKRStats::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
-  for (int i = first; i < first + n; i++)
-    for (int k = 0; k < VELOCITIES; k++) force_velocities[i][k] = buf[m++];
+  for (int i = first; i < first + n; i++) {
+    for (int k = 0; k < 3; k++) force_velocities[i][k] = atom->v[i][k] + buf[m++];
+    for (int k = 0; k < 3; k++)
+      force_velocities[i][3 + k] = (atom->omega_flag ? atom->omega[i][k] : 0.0) + buf[m++];
+  }
 }
 
 double FixAggJKRStats::memory_usage()
@@ -284,11 +301,12 @@ int FixAggJKRStats::setmask()
 
 /* Global restart data: a format tag, the step of the kept force
    velocities, then the totals. Format 2 (-1002 - NTOTALS in the first
-   value) adds the step to format 1 (-NTOTALS), whose files resume without
-   continuing the forces; files of the frictionless first version (which
-   begin with FORMED >= 0, four totals) are refused. */
+   value) adds the step to format 1 (-NTOTALS); files of the frictionless
+   first version begin with FORMED >= 0 and hold four totals. Files before
+   format 2 resume without continuing the forces. */
 
 static constexpr double FORMAT_2 = -1002.0;
+static constexpr int FIRST_VERSION_TOTALS = 4;
 
 void FixAggJKRStats::write_restart(FILE *fp)
 {
@@ -301,10 +319,11 @@ void FixAggJKRStats::restart(char *buf)
   double first;
   memcpy(&first, buf, sizeof(double));
   for (double &t : totals) t = 0.0;
-  if (first >= 0.0)
-    error->all(FLERR, "Pair aggjkr: the restart file's totals are of the first, frictionless "
-               "version of USER-AGGJKR, which this build does not read: resume with that "
-               "version, or start from a data file");
+  carried = false;
+  if (first >= 0.0) {
+    AggJKR::read_summed(buf, comm->me, nullptr, 0, totals, FIRST_VERSION_TOTALS);
+    return;
+  }
   const bool with_step = first <= FORMAT_2;
   const int n = (int) (with_step ? FORMAT_2 - first : -first);
   if (n > NTOTALS)

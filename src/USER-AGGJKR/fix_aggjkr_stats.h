@@ -62,7 +62,7 @@ class FixAggJKRStats : public Fix {
   enum { VELOCITIES = 6 };
   double **force_velocities;
   bigint force_step;    // -1: none
-  void keep_force_velocities(bool spins);
+  void keep_force_velocities();
 
   // A run's setup evaluates the forces again, from the velocities of the
   // end of the last step, where that step's forces used the ones of half
@@ -77,7 +77,8 @@ class FixAggJKRStats : public Fix {
   bool continuing() const;
   // the ghosts' rows of force_velocities are this setup's
   bool ghosts_continue() const { return prepared && continuing(); }
-  void begin_setup();    // a run's setup starts: the ghosts are new
+  void begin_setup();    // a full setup (Pair::setup) starts: the ghosts are new
+  void end_setup();      // the run's steps began
   void use_force_velocities();
   void release_force_velocities();
 
@@ -85,6 +86,7 @@ class FixAggJKRStats : public Fix {
   double *id_seen;    // per atom: its ID at the last check, 0 if none
   double **end_velocities;    // per atom: its velocities at the end of force_step
   bool carried;               // force_step's state came with the atoms (restart, post_run)
+  bool armed;                 // in a full setup, before the run's first step
   bool prepared;              // the setup's force velocities are set for this setup
   double **saved_v, **saved_omega;
   void prepare_continuation();

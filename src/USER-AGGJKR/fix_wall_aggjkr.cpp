@@ -60,7 +60,7 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
   frictional = false;
   advancing = false;
   resume = false;
-  restored = false;
+  restored = contacts_restored = false;
 
   int iarg = 3;
   while (iarg < narg) {
@@ -266,7 +266,6 @@ void FixWallAggJKR::init()
     type_wall[t] = AggJKR::mix(*m, *m);
     type_has_wall[t] = 1;
   }
-  check_damping_step();
 
   // a constant-speed top wall must not pass the bottom one during this run
   if (squeeze == VELOCITY && speed > 0.0 && update->endstep > update->ntimestep) {
@@ -299,7 +298,8 @@ void FixWallAggJKR::check_damping_step()
   }
   double rate_all = 0.0;
   MPI_Allreduce(&rate, &rate_all, 1, MPI_DOUBLE, MPI_MAX, world);
-  if (update->dt * rate_all > 2.0)
+  // a run that takes steps (run 0 and minimize integrate nothing)
+  if (update->whichflag == 1 && update->nsteps > 0 && update->dt * rate_all > 2.0)
     error->all(FLERR,
                "Fix wall/aggjkr {}: the walls' damping slows a grain at a rate C_D a0 / m = "
                "{:.4g} /s; with timestep {:.4g} (dt x rate = {:.3g} > 2) each step amplifies "
@@ -312,9 +312,37 @@ void FixWallAggJKR::check_damping_step()
 
 void FixWallAggJKR::setup(int /*vflag*/)
 {
-  if (!checked_start) check_grains_inside();
+  if (!checked_start) {
+    check_grains_inside();
+    check_contacts_restored();
+  }
   checked_start = true;
+  check_damping_step();
   apply_walls(false);
+}
+
+/* ----------------------------------------------------------------------
+   LAMMPS hands a fix its global restart state whether or not the style
+   has a suffix, but its per-atom state only under the exact style name
+   that wrote it: wall/aggjkr and wall/aggjkr/omp (-sf omp) are two names,
+   and a resume under the other one has the walls' time and totals but
+   none of the grains' wall contacts
+------------------------------------------------------------------------- */
+
+void FixWallAggJKR::check_contacts_restored()
+{
+  if (!restored) return;
+  int mine = contacts_restored ? 1 : 0, any = 0;
+  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any || atom->natoms == 0) return;
+  const std::string msg = fmt::format(
+      "Fix wall/aggjkr {}: the restart file gave the walls' time and totals but not the "
+      "grains' wall contacts: LAMMPS hands per-atom state only to a fix of the style that "
+      "wrote it, and wall/aggjkr and wall/aggjkr/omp are two styles. Resume as the file was "
+      "written, with or without -sf omp (the pair style may change)",
+      id);
+  if (resume) error->all(FLERR, msg);
+  if (comm->me == 0) error->warning(FLERR, msg);
 }
 
 /* ----------------------------------------------------------------------
@@ -762,6 +790,7 @@ void FixWallAggJKR::unpack_restart(int nlocal, int nth)
   // the file's width: a frictionless file has the contact flags only, and
   // its springs start relaxed here
   const int width = MIN(static_cast<int>(extra[nlocal][m]) - 1, state_width);
+  contacts_restored = true;
   set_arrays(nlocal);
   for (int q = 0; q < width; q++) state[nlocal][q] = extra[nlocal][m + 1 + q];
 }

@@ -85,6 +85,7 @@ class FixWallAggJKR : public Fix {
   Squeeze squeeze;
   double tau, speed;      // exp time scale; constant speed (positive: down)
   bool resume, restored;    // must continue from restart state; that state was read
+  bool contacts_restored;   // this rank's grains got their wall contacts from the file
   // the 'material E nu gamma C_D [xi_r_crit]' keyword's (one entry), or
   // none: each grain type's own from pair aggjkr
   std::vector<AggJKR::Material> wall_material;
@@ -158,6 +159,7 @@ class FixWallAggJKR : public Fix {
   void apply_walls(bool step_taken);
   void check_grains_inside();
   void check_damping_step();
+  void check_contacts_restored();
 };
 
 }    // namespace LAMMPS_NS

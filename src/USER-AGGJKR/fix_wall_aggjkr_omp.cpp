@@ -11,7 +11,6 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "utils.h"
 
 #include "omp_compat.h"
 
@@ -21,20 +20,6 @@
 #endif
 
 using namespace LAMMPS_NS;
-
-/* LAMMPS hands a fix its per-atom restart state (here the walls' contacts)
-   only under the exact style name the file holds, while it matches global
-   state without the suffix: a file written with -sf omp and read without
-   (or the other way) lost every wall contact. This style therefore goes
-   by the plain style's name once created (the threaded loop is this
-   class's either way), so both write and read the same name. */
-
-void FixWallAggJKROMP::post_constructor()
-{
-  FixWallAggJKR::post_constructor();
-  delete[] style;
-  style = utils::strdup("wall/aggjkr");
-}
 
 FixWallAggJKR::WallSums FixWallAggJKROMP::sum_walls(double ztop, double vtop)
 {

@@ -30,7 +30,6 @@ namespace LAMMPS_NS {
 class FixWallAggJKROMP : public FixWallAggJKR {
  public:
   FixWallAggJKROMP(class LAMMPS *lmp, int narg, char **arg) : FixWallAggJKR(lmp, narg, arg) {}
-  void post_constructor() override;
 
  protected:
   WallSums sum_walls(double ztop, double vtop) override;

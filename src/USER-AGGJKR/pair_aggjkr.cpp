@@ -275,12 +275,13 @@ void PairAggJKR::init_style()
   if (frictional()) check_friction_setup();
   AggJKRCompat::request_half_history_list(neighbor, this, instance_me);
   // who re-evaluates contacts after a step: the computes of this run ask
-  // in their init (after this); compute pair/local calls single() at its
-  // dump's steps, which it does not announce
+  // in their init (after this); LAMMPS's computes that call single()
+  // (pair/local, group/group, stress/mop) do not announce their steps
   velocity_users.clear();
   velocities_every_step = false;
   for (int ic = 0; ic < modify->ncompute; ic++)
-    if (utils::strmatch(modify->compute[ic]->style, "^pair/local")) velocities_every_step = true;
+    for (const char *style : {"^pair/local", "^group/group", "^stress/mop"})
+      if (utils::strmatch(modify->compute[ic]->style, style)) velocities_every_step = true;
   check_threads_and_cores();
 #if !AGGJKR_MODERN_LAMMPS
   // 29Sep2021's fix NEIGH_HISTORY clears the special bits of the neighbor
@@ -378,7 +379,7 @@ void PairAggJKR::init_style()
   const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
   for (int t = 1; t <= ntypes; t++)
     for (int d = 0; d < 3; d++)
-      if (periodic[d] && 2.0 * type_rmax[t] >= prd[d])
+      if (explicit_coeff[t][t] && periodic[d] && 2.0 * type_rmax[t] >= prd[d])
         error->all(FLERR,
                    "Pair aggjkr: grains of atom type {} have diameters up to {:.4g}, not less "
                    "than the periodic box length {:.4g} in {}: a grain would touch its own "
@@ -392,6 +393,7 @@ void PairAggJKR::init_style()
   // such types get per-contact constants.
   radius_varies.assign(ntypes + 1, 0);
   style_pair.assign((size_t) (ntypes + 1) * (ntypes + 1), 0);
+  uniform_type = -1;    // found at the first force evaluation
   adapting = false;
   for (int ifix = 0; ifix < modify->nfix; ifix++) {
     Fix *fix = modify->fix[ifix];
@@ -512,7 +514,8 @@ double PairAggJKR::init_one(int i, int j)
 void PairAggJKR::setup()
 {
   check_timestep();
-  find_uniform_type();
+  // only a full setup (run, minimize) may continue the kept step; rerun's
+  // minimal setup evaluates states read from elsewhere
   fix_stats->begin_setup();
 }
 
@@ -559,10 +562,11 @@ void PairAggJKR::check_timestep()
     }
   if (period == BIG) return;
   // the damping alone: beyond dt x rate = 2 every step amplifies the
-  // contact's relative velocity, and the run ends in NaN
-  if (update->dt * rate > 2.0)
+  // contact's relative velocity, and the run ends in NaN (a run that takes
+  // steps: run 0 and minimize integrate nothing)
+  if (update->whichflag == 1 && update->nsteps > 0 && update->dt * rate > 2.0)
     error->all(FLERR,
-               "pair aggjkr: the damping of types {} {} slows a contact at a rate C_D a0 / m* = "
+               "Pair aggjkr: the damping of types {} {} slows a contact at a rate C_D a0 / m* = "
                "{:.4g} /s; with timestep {:.4g} (dt x rate = {:.3g} > 2) each step amplifies the "
                "contact's relative velocity and the run diverges: lower C_D or the timestep",
                rate_i, rate_j, rate, update->dt, update->dt * rate);
@@ -581,9 +585,9 @@ void PairAggJKR::check_timestep()
 void PairAggJKR::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  const bool continuing = begin_forces();
   // fix adapt may grow grains past the radius the neighbor cutoff was built for
   if (adapting) check_radii_within_cutoff();
+  const bool continuing = begin_forces();
   Tally tally;
   contact_loop(0, list->inum, atom->f, atom->torque, *batch, eflag, tally, nullptr);
   if (continuing) fix_stats->release_force_velocities();
@@ -599,8 +603,14 @@ void PairAggJKR::compute(int eflag, int vflag)
 
 bool PairAggJKR::begin_forces()
 {
+  // after init_one() has seen every pair of this style (also for rerun,
+  // whose minimal setup skips Pair::setup())
+  if (uniform_type < 0) find_uniform_type();
   keep_force_velocities();
-  if (!update->setupflag) return false;
+  if (!update->setupflag) {
+    fix_stats->end_setup();
+    return false;
+  }
   check_overlaps();
   if (!fix_stats->continuing()) return false;
   fix_stats->use_force_velocities();
@@ -1005,7 +1015,7 @@ void PairAggJKR::keep_force_velocities()
       (output->restart_flag && step == output->next_restart);
   for (Compute *c : velocity_users)
     if (!needed && c->matchstep(step)) needed = true;
-  if (needed) fix_stats->keep_force_velocities(frictional());
+  if (needed) fix_stats->keep_force_velocities();
 }
 
 bool PairAggJKR::force_velocities_current() const

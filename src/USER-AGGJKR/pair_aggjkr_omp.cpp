@@ -39,8 +39,8 @@ PairAggJKROMP::~PairAggJKROMP() = default;
 void PairAggJKROMP::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  const bool continuing = begin_forces();
   if (adapting) check_radii_within_cutoff();
+  const bool continuing = begin_forces();
 
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;

@@ -21,7 +21,7 @@ tau=${4:-2e-7}
 mkdir -p "$work"
 rm -rf "$work/whole" "$work/killed" "$work/again" "$work"/*.out
 # 50 aggregates of 7 r (8600 grains), squeezed fast to phi 0.2 (TAU: default
-# 2e-7 s, 9000 steps; 1e-6 s for 50 kills), a restart
+# 2e-7 s, 9000 steps; 1e-6 s, 44,000 steps, for 50 kills), a restart
 # file every 600 steps
 export AGGJKR_EVERY=100 AGGJKR_SNAPSHOTS=600
 run() { AGGJKR_OUT="$1" "$top/examples/pile-compression/run.sh" 7 1 "$tau" "$np" 0.2 >> "$1.out" 2>&1; }
@@ -39,8 +39,9 @@ while [ ! -e "$work/killed/done" ]; do
   setsid bash -c 'run "$0"' "$work/killed" &
   pid=$!
   if [ $killed -lt "$kills" ]; then
-    # 0.3 to 3 s in: starting, stepping or writing a restart file
-    sleep "$(awk -v r=$RANDOM 'BEGIN {printf "%.2f", 0.3 + 2.7 * r / 32767}')"
+    # 0.3 to 5 s in: starting, reading a restart file, stepping or
+    # writing one (a segment passes a restart file after about 2 s)
+    sleep "$(awk -v r=$RANDOM 'BEGIN {printf "%.2f", 0.3 + 4.7 * r / 32767}')"
     if kill -0 $pid 2>/dev/null; then
       kill -9 -- -$pid 2>/dev/null || true
       killed=$((killed + 1))

@@ -65,6 +65,17 @@ def last_block(path, item):
     return np.loadtxt(lines[start:], ndmin=2)
 
 
+def block_at(path, item, step):
+    """The rows of a dump's snapshot at this step, after 'ITEM: <item>'."""
+    lines = open(path).read().splitlines()
+    t = next(i for i in range(len(lines)) if lines[i].startswith("ITEM: TIMESTEP")
+             and int(lines[i + 1]) == step)
+    start = next(i for i in range(t, len(lines)) if lines[i].startswith("ITEM: " + item)) + 1
+    end = next((i for i in range(start, len(lines)) if lines[i].startswith("ITEM: TIMESTEP")),
+               len(lines))
+    return np.loadtxt(lines[start:end], ndmin=2)
+
+
 def local_rows(path):
     return last_block(path, "ENTRIES")
 
@@ -348,39 +359,47 @@ fix nve all nve
 timestep 2e-11
 compute chunk all chunk/atom molecule
 compute cont all agg/contact chunk 1e-7 forces yes
-compute pl all pair/local dist force
+{pair_local}
 thermo_style custom step c_cont[1]
 dump agg all local 3 agg.dump c_cont[1] c_cont[2] c_cont[6] c_cont[7] c_cont[8]
 dump_modify agg format float %.17g
-dump pl all local 3 pl.dump c_pl[1] c_pl[2]
-dump_modify pl format float %.17g
 dump grains all custom 3 grains.dump id fx fy fz
 dump_modify grains format float %.17g
-run 3
+run 6
 """
+PAIR_LOCAL = """compute pl all pair/local dist force
+dump pl all local 3 pl.dump c_pl[1] c_pl[2]
+dump_modify pl format float %.17g"""
 
 
+@pytest.mark.parametrize("pair_local", [False, True])
 @pytest.mark.parametrize("where", ["inside", "across_boundary", "two_ranks"])
-def test_in_run_contact_force_is_what_the_pair_applied(tmp_path, where):
-    """At a thermo or dump step inside a run the local grains already hold
-    their new velocities, the ghosts the ones the pair used: compute
-    agg/contact forces yes and compute pair/local (single()) must report
-    the force the pair applied, which is grain 1's force here."""
+def test_in_run_contact_force_is_what_the_pair_applied(tmp_path, where, pair_local):
+    """At a dump step inside a run (step 3 of 6: not the run's last, whose
+    velocities are always kept) the local grains already hold their new
+    velocities, the ghosts the ones the pair used: compute agg/contact
+    forces yes (the steps it announces) and compute pair/local (single(),
+    whose steps are not announced: kept at every step) must report the
+    force the pair applied, which is grain 1's force here."""
     x, v, procs, ranks = 0.99e-7, 2.0, "", 1
     if where == "across_boundary":     # grain 1 meets grain 2's periodic image
         x, v = 4.01e-7, -2.0
     if where == "two_ranks":
         procs, ranks = "processors 2 1 1", 2
-    deck = APPROACH.format(procs=procs, x1=-x, x2=x, v1=v, v2=-v, ice=ICE_FILE)
+    deck = APPROACH.format(procs=procs, x1=-x, x2=x, v1=v, v2=-v, ice=ICE_FILE,
+                           pair_local=PAIR_LOCAL if pair_local else "")
     rc, out = run_lmp(deck, str(tmp_path), ranks)
     assert rc == 0, out
-    f1 = grain_rows(str(tmp_path / "grains.dump"))[0, 1:4]
+    grains = block_at(str(tmp_path / "grains.dump"), "ATOMS", 3)
+    f1 = grains[np.argsort(grains[:, 0])][0, 1:4]
     assert abs(f1[0]) > 1e-8 and abs(f1[1]) < 1e-20
-    agg = local_rows(str(tmp_path / "agg.dump"))
+    agg = block_at(str(tmp_path / "agg.dump"), "ENTRIES", 3)
     assert agg.shape[0] == 1 and tuple(agg[0, :2]) == (1, 2)
     np.testing.assert_allclose(agg[0, 2:5], f1, rtol=1e-12, atol=1e-12 * abs(f1[0]))
     # compute pair/local: the distance, and the force's magnitude (positive:
     # repulsive, here the grains are pushed apart)
-    pl = local_rows(str(tmp_path / "pl.dump"))
+    if not pair_local:
+        return
+    pl = block_at(str(tmp_path / "pl.dump"), "ENTRIES", 3)
     assert pl.shape[0] == 1 and pl[0, 0] == pytest.approx(2e-7, rel=0.02)
     assert pl[0, 1] == pytest.approx(abs(f1[0]), rel=1e-12)

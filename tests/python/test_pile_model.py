@@ -99,3 +99,18 @@ def test_comparison_and_implied_c2(tmp_path):
     text = "\n".join(pile_model.summary(runs, law))
     assert "| 1 | " in text and "(2) |" in text
     assert f"{1.2 * np.sqrt(6):.3g}" in text
+
+
+def test_size_trend_power_fit():
+    """c2 = 4 at 12 r and 2 at 16 r: b = ln(1/2) / ln(16/12) = -2.409, and
+    4 (r/12)^b = 1.2 at r = 12 (0.3)^(1/b) = 19.78 r; equal relative
+    scatter at both sizes spreads that by the propagated sd."""
+    from aggjkr.reports import size_trend
+    f = size_trend.power_fit([12, 16], [4.0, 2.0], [0.4, 0.2])
+    assert f["b"] == pytest.approx(np.log(0.5) / np.log(16 / 12), rel=1e-9)
+    assert f["r12"] == pytest.approx(12 * 0.3 ** (1 / f["b"]), rel=1e-9)
+    assert f["r12"] == pytest.approx(19.78, abs=0.01)
+    assert f["r12_lo"] < f["r12"] < f["r12_hi"] and f["dof"] == 0
+    # a third point on the same line changes nothing but the dof
+    g = size_trend.power_fit([12, 16, 20], [4.0, 2.0, 4.0 * (20 / 12) ** f["b"]], [0.4, 0.2, 0.1])
+    assert g["r12"] == pytest.approx(f["r12"], rel=1e-9) and g["dof"] == 1

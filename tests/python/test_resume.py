@@ -7,7 +7,10 @@ forces and totals, contact counts, the contact stress of compute
 agg/contact) to round-off. A run's setup evaluates the forces again; with
 the grains' end-of-step velocities instead of the half-step ones the run
 used, the damping made the first resumed step differ by 1e-2 in the top
-wall's force here (pe by 5e-4), and the run diverged from there."""
+wall's force here (pe by 5e-4), and the run diverged from there.
+LAMMPS hands per-atom restart state only to the fix style that wrote it:
+a file written without -sf omp and read with it (wall/aggjkr/omp) has no
+wall contacts, which the fix says (an error with resume yes)."""
 import os
 
 import numpy as np
@@ -73,18 +76,23 @@ def pile7(tmp_path_factory):
     return path
 
 
-@pytest.mark.parametrize("tangential", ["none", "wada"])
-def test_resume_on_other_rank_counts_continues_the_run(tmp_path, pile7, tangential):
+OMP = ("-sf", "omp", "-pk", "omp", "2")
+
+
+@pytest.mark.parametrize("tangential,written", [("none", "plain"), ("wada", "plain"),
+                                                ("none", "omp")])
+def test_resume_on_other_rank_counts_continues_the_run(tmp_path, pile7, tangential, written):
     nve = "nve/sphere" if tangential == "wada" else "nve"
     fill = dict(ice=ICE_FILE, data=pile7, tangential=tangential, nve=nve,
                 restart=str(tmp_path / "pile.restart"))
-    rc, out = run_lmp(FIRST.format(resume="", **fill), str(tmp_path), 2)
+    first_args = OMP if written == "omp" else ()
+    rc, out = run_lmp(FIRST.format(resume="", **fill), str(tmp_path), 2, first_args)
     assert rc == 0, out
     whole = thermo(str(tmp_path / "log.lammps"))[-9:]
     assert whole[0, 0] == 400 and whole[-1, 0] == 800
     # the squeeze is under way: the top wall pushes and contacts change
     assert abs(whole[:, 4]).max() > 0 and whole[-1, 9] != whole[0, 9]
-    cases = [(1, ()), (3, ()), (2, ("-sf", "omp", "-pk", "omp", "2"))]
+    cases = [(1, ()), (3, ())] if written == "plain" else [(1, OMP), (3, OMP)]
     if tangential == "wada":
         cases = cases[:1]
     scale = np.abs(whole).max(axis=0) + 1e-300
@@ -98,3 +106,17 @@ def test_resume_on_other_rank_counts_continues_the_run(tmp_path, pile7, tangenti
         np.testing.assert_array_equal(again[:, 0], whole[:, 0])
         diff = (np.abs(again - whole) / scale).max(axis=0)
         assert diff.max() < 1e-10, (ranks, args, diff)
+
+
+def test_resume_under_the_other_wall_style_says_so(tmp_path, pile7):
+    fill = dict(ice=ICE_FILE, data=pile7, tangential="none", nve="nve",
+                restart=str(tmp_path / "pile.restart"))
+    rc, out = run_lmp(FIRST.format(resume="", **fill).replace("run 800", "run 400"),
+                      str(tmp_path), 1)
+    assert rc == 0, out
+    w = tmp_path / "omp"
+    os.makedirs(w)
+    rc, out = run_lmp(RESUME.format(resume="resume yes", **fill).replace("run 400", "run 0"),
+                      str(w), 1, OMP)
+    errors = [l for l in out.splitlines() if l.startswith("ERROR")]
+    assert rc != 0 and errors and "not the grains' wall contacts" in errors[-1], out[-2000:]

@@ -35,14 +35,14 @@ def raises(commands, needle):
 
 def test_zero_surface_energy_is_refused():
     raises(TWO_GRAINS + "pair_style aggjkr\npair_coeff * * 7e9 0.25 0.0 0.0\n",
-           "gamma = 0 must be > 0")
+           "gamma = 0 must be a finite number > 0")
 
 
 def test_zero_surface_energy_of_wall_material_is_refused():
     raises(TWO_GRAINS.replace("boundary p p p", "boundary p p f") +
            "pair_style aggjkr\npair_coeff * * {}\n".format(f"{ICE_FILE} ice") +
            "fix w all wall/aggjkr zlo -5e-7 zhi 5e-7 material 7e9 0.25 0 0.7\n",
-           "fix wall/aggjkr material: surface energy gamma = 0 must be > 0")
+           "fix wall/aggjkr material: surface energy gamma = 0 must be a finite number > 0")
 
 
 def test_grain_of_radius_zero_is_refused():

@@ -302,16 +302,20 @@ run 0
 """
 
 
+# grains of 0.1 um (atom_style sphere's default diameter is 1 m in SI units)
+SIZED = "set group all diameter 2e-7\nset group all density 1000"
+
+
 @pytest.mark.parametrize("style,extra,settings,coeff,needle", [
     # atom_style atomic has neither radius nor omega: the radius check comes first
     ("atomic", "mass 1 4e-18", "tangential wada", "* * {ice} ice", "atom_style sphere"),
-    ("sphere", "", "tangential wada", "1 1 7e9 0.25 0.1 0.7", "xi_r_crit"),
-    ("sphere", "", "tangential wada", "1 1 7e9 0.25 0.1 0.7 0", "must be > 0"),
-    ("sphere", "", "tangential wada", "1 1 7e9 0.25 0.1 0.7 -8e-10", "must be > 0"),
-    ("sphere", "", "tangential wada", "1 1 7e9 0.6 0.1 0.7 8e-10", "Poisson ratio"),
-    ("sphere", "", "tangential coulomb", "* * {ice} ice", "unknown tangential model"),
-    ("sphere", "", "tangential", "* * {ice} ice", "tangential needs a model"),
-    ("sphere", "", "tangential wada", "* * {noroll} ice", "xi_r_crit"),
+    ("sphere", SIZED, "tangential wada", "1 1 7e9 0.25 0.1 0.7", "xi_r_crit"),
+    ("sphere", SIZED, "tangential wada", "1 1 7e9 0.25 0.1 0.7 0", "must be > 0"),
+    ("sphere", SIZED, "tangential wada", "1 1 7e9 0.25 0.1 0.7 -8e-10", "must be > 0"),
+    ("sphere", SIZED, "tangential wada", "1 1 7e9 0.6 0.1 0.7 8e-10", "Poisson ratio"),
+    ("sphere", SIZED, "tangential coulomb", "* * {ice} ice", "unknown tangential model"),
+    ("sphere", SIZED, "tangential", "* * {ice} ice", "tangential needs a model"),
+    ("sphere", SIZED, "tangential wada", "* * {noroll} ice", "xi_r_crit"),
 ])
 def test_bad_input(tmp_path, style, extra, settings, coeff, needle):
     noroll = tmp_path / "noroll.aggjkr"

@@ -241,8 +241,8 @@ def test_pile_reads_into_lammps(pile):
     (["cpe", "--r-agg", "16", "--colour", "blue"], "unknown option"),
     (["cube", "--r-agg", "16"], "unknown mode"),
     # the pair's rules (aggjkr_material.h): no material the pair would refuse
-    (["cpe", "--r-agg", "16", "--gamma", "0"], "surface energy gamma = 0 must be > 0"),
-    (["cpe", "--r-agg", "16", "--nu", "0.5"], "Poisson ratio nu = 0.5 must lie in (-1, 0.5)"),
+    (["cpe", "--r-agg", "16", "--gamma", "0"], "surface energy gamma = 0 must be a finite number > 0"),
+    (["cpe", "--r-agg", "16", "--nu", "0.51"], "Poisson ratio nu = 0.51 must lie in (-1, 0.5]"),
 ])
 def test_bad_input(tmp_path, args, needle):
     out = tmp_path / "bad.data"

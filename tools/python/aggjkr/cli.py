@@ -9,9 +9,10 @@ import argparse
 import sys
 
 from .io.readers import FormatError
-from .reports import friction, model_report, pile_compare, pile_report, single_aggregate
+from .reports import (friction, model_report, pile_compare, pile_report, single_aggregate,
+                      size_trend)
 
-COMMANDS = (model_report, single_aggregate, friction, pile_report, pile_compare)
+COMMANDS = (model_report, single_aggregate, friction, pile_report, pile_compare, size_trend)
 
 
 def main(argv=None):

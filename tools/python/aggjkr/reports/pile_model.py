@@ -210,13 +210,16 @@ def summary(runs, law):
     return lines
 
 
-def force_check(runs, law):
-    """Markdown lines: the force between aggregates measured in the pile
-    (median F_agg along the centre line in delta_agg bins, over every
-    measured state of every run) against the single-aggregate law; and the
-    contact stress against the walls' pressure at each state."""
+FORCE_BINS_R = (0, 1.5, 3, 6, 10, 15, 25, 40)    # delta_agg bin edges, grain radii
+
+
+def force_bins(runs, law):
+    """The force between aggregates measured in the pile against the
+    single-aggregate law, per delta_agg bin (FORCE_BINS_R) over every
+    measured state of the runs: (lo, hi, pairs, median F, 25%, 75%, median
+    law) for bins of 3 pairs or more. [] without measured forces."""
     p = law.params
-    d_all, f_all, rows = [], [], []
+    d_all, f_all = [], []
     for run in runs:
         forces, dumps = run.forces()
         if forces is None:
@@ -224,30 +227,52 @@ def force_check(runs, law):
         for t in dumps.values():
             d_all.append(t["delta_agg"])
             f_all.append(t["F_n"])
+    if not d_all:
+        return []
+    d, f = np.concatenate(d_all), np.concatenate(f_all)
+    edges = np.array(FORCE_BINS_R) * p.r
+    out = []
+    for a, b in zip(edges[:-1], edges[1:]):
+        sel = (d >= a) & (d < b)
+        if sel.sum() < 3:
+            continue
+        q1, q3 = np.percentile(f[sel], [25, 75])
+        out.append((a, b, int(sel.sum()), float(np.median(f[sel])), float(q1), float(q3),
+                    float(np.median(model.aggregate_force(d[sel], law.r_agg, p)))))
+    return out
+
+
+def force_check(runs, law):
+    """Markdown lines: the force between aggregates measured in the pile
+    (median F_agg along the centre line in delta_agg bins, over every
+    measured state of every run) against the single-aggregate law; and the
+    contact stress against the walls' pressure at each state."""
+    p = law.params
+    rows = []
+    npairs = 0
+    for run in runs:
+        forces, dumps = run.forces()
+        if forces is None:
+            continue
+        for t in dumps.values():
+            npairs += len(t["delta_agg"])
         for k in range(len(forces["step"])):
             rows.append((forces["phi"][k] / p.phi_agg, forces["sigma_zz"][k],
                          0.5 * (forces["P_top"][k] + forces["P_bottom"][k]),
                          forces["contacts"][k], forces["outside_pairs"][k],
                          1.0 - 2.0 * law.r_agg / forces["L_z"][k]))
-    if not d_all:
+    bins = force_bins(runs, law)
+    if not npairs:
         return []
-    d, f = np.concatenate(d_all), np.concatenate(f_all)
-    edges = np.array([0, 1.5, 3, 6, 10, 15, 25, 40]) * p.r
     lines = ["", "Force between aggregates measured in the pile (compute agg/contact forces "
-             f"yes, {len(d)} pair-states), against the single-aggregate law:", ""]
+             f"yes, {npairs} pair-states), against the single-aggregate law:", ""]
     if any(run.forces_normal_only() for run in runs):
         lines += ["Frictional run (tangential wada): F_agg and sigma_zz below hold the normal "
                   "contact forces only; the sliding springs' share is left out of both.", ""]
     lines += ["| delta_agg / r | pairs | F_agg median (uN) | 25-75% (uN) | law (uN) | "
               "median / law |", "|---|---|---|---|---|---|"]
-    for a, b in zip(edges[:-1], edges[1:]):
-        sel = (d >= a) & (d < b)
-        if sel.sum() < 3:
-            continue
-        med = float(np.median(f[sel]))
-        q1, q3 = np.percentile(f[sel], [25, 75])
-        law_f = float(np.median(model.aggregate_force(d[sel], law.r_agg, p)))
-        lines.append(f"| {a / p.r:g}-{b / p.r:g} | {sel.sum()} | {med * 1e6:.3g} | "
+    for a, b, n, med, q1, q3, law_f in bins:
+        lines.append(f"| {a / p.r:g}-{b / p.r:g} | {n} | {med * 1e6:.3g} | "
                      f"{q1 * 1e6:.3g} to {q3 * 1e6:.3g} | {law_f * 1e6:.3g} | "
                      f"{_ratio(med, law_f)} |")
     lines += ["", "Contact stress of the aggregate contacts against the walls' pressure "

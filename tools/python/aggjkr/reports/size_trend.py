@@ -1,0 +1,183 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
+"""The model across aggregate sizes: for piles of several r_agg (seeds of
+each, and piles of another width), the c2 each pile implies (with the
+paper's structure laws and with its own), the force between aggregates in
+the pile against the single-aggregate law of its size, and the stage-2
+pressure against the paper's own model at 32 r and 64 r; a power-law fit
+of c2 against r_agg and the r_agg where it would reach the paper's 1.2.
+
+    python3 -m aggjkr size-trend --runs 12 DIR DIR DIR --runs 16 DIR DIR \\
+        --single 12 CSV... --single 16 CSV... --out DIR
+"""
+import os
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from ..io.pile_run import PileRun
+from ..physics import model
+from . import pile_model, plots, single_aggregate
+
+PAPER_C2 = 1.2                 # the paper's, from its 32 r and 64 r piles
+PHI_STR = (0.8, 1.0, 1.2)      # stage-2 pressures compared across sizes
+BINS = ((3, 6), (6, 10))       # delta_agg bins (grain radii) of F_agg / law
+
+
+def per_run(run, law):
+    """c2, c2_own, F_agg / law per BINS and P at PHI_STR of one pile."""
+    c = pile_model.implied_constants([run], law)
+    bins = {(round(a / law.params.r), round(b / law.params.r)): med / lf
+            for a, b, n, med, q1, q3, lf in pile_model.force_bins([run], law) if lf > 0}
+    rows = {r["s0"]: r for r in pile_model.comparison([run], law)}
+    return dict(c2=c["c2"].values["c2"] if "c2" in c else np.nan,
+                c2_own=c.get("c2_own", np.nan),
+                bins={k: bins.get(k, np.nan) for k in BINS},
+                P={s0: rows[s0].get("P", np.nan) if s0 in rows else np.nan for s0 in PHI_STR},
+                tau=run.tau())
+
+
+def power_fit(r, c2, sd):
+    """log c2 = a + b log r_agg, weighted by the seeds' sd of log c2; the
+    r_agg where c2 = PAPER_C2 with its 1-sigma range from the fit's
+    covariance. Two sizes: the line goes through both and the range comes
+    from their scatter alone."""
+    x, y = np.log(np.asarray(r, float)), np.log(np.asarray(c2, float))
+    s = np.asarray(sd, float) / np.asarray(c2, float)
+    s = np.where(np.isfinite(s) & (s > 0), s, np.nanmax(s[np.isfinite(s)]) if
+                 np.isfinite(s).any() else 0.1)
+    w = 1.0 / s ** 2
+    A = np.vstack([np.ones_like(x), x]).T
+    cov = np.linalg.inv(A.T @ (A * w[:, None]))
+    a, b = cov @ (A.T @ (w * y))
+    x12 = (np.log(PAPER_C2) - a) / b
+    g = np.array([-1.0 / b, -x12 / b])       # d x12 / d(a, b)
+    sx = float(np.sqrt(g @ cov @ g))
+    return dict(a=float(a), b=float(b), b_sd=float(np.sqrt(cov[1, 1])),
+                r12=float(np.exp(x12)), r12_lo=float(np.exp(x12 - sx)),
+                r12_hi=float(np.exp(x12 + sx)), dof=len(x) - 2)
+
+
+def report(groups, singles, outdir, params=None):
+    """groups: {label: (r_agg_r, [dirs])}; singles: {r_agg_r: [csv]}.
+    Writes summary.md and size_trend.png into outdir; returns their paths."""
+    p = params or model.DEFAULT
+    os.makedirs(outdir, exist_ok=True)
+    rows = []
+    for label, (r_r, dirs) in groups.items():
+        law = pile_model.ForceLaw(r_r * p.r, singles.get(r_r, ()), p)
+        runs = [per_run(PileRun(d, require_all=False), law) for d in dirs]
+        ms = lambda key: single_aggregate.mean_sd(x[key] for x in runs)
+        rows.append(dict(label=label, r=r_r, n=len(runs), runs=runs, law=law,
+                         c2=ms("c2"), c2_own=ms("c2_own"),
+                         bins={k: single_aggregate.mean_sd(x["bins"][k] for x in runs)
+                               for k in BINS},
+                         P={s0: single_aggregate.mean_sd(x["P"][s0] for x in runs)
+                            for s0 in PHI_STR},
+                         tau=sorted({x["tau"] for x in runs})))
+    pm = lambda m: f"{m[0]:.3g}" + (f" ± {m[1]:.2g}" if np.isfinite(m[1]) else "")
+    lines = ["# The model across r_agg", "",
+             "Per pile set: mean ± sd over its runs (seeds). c2: stage 2 (phi_str 0.8-1.25) "
+             "against P_S2 with the paper's structure laws; c2 own: with each run's own "
+             "<Z_str> and <delta_agg>; F_agg / law: median force between aggregates measured "
+             "in the pile over the median of the single-aggregate law of that r_agg, per "
+             "delta_agg bin. The paper's c2 = 1.2 comes from its 32 r and 64 r piles.", "",
+             "| piles | r_agg | runs | tau (s) | c2 | c2 own | F_agg / law, delta_agg "
+             + " | ".join(f"{a}-{b} r" for a, b in BINS) + " |",
+             "|---|---|---|---|---|---|" + "---|" * len(BINS)]
+    for r in rows:
+        lines.append(f"| {r['label']} | {r['r']:g} r | {r['n']} | "
+                     f"{', '.join(f'{t:.3g}' for t in r['tau'])} | {pm(r['c2'])} | "
+                     f"{pm(r['c2_own'])} | " + " | ".join(pm(r["bins"][k]) for k in BINS) + " |")
+    lines += ["", "Stage-2 pressure (Pa), mean ± sd over the runs, beside the paper's own model "
+              "(c2 = 1.2, the paper's structure and force laws) at 32 r and 64 r:", "",
+              "| piles | " + " | ".join(f"P at phi_str {s0}" for s0 in PHI_STR) + " |",
+              "|---|" + "---|" * len(PHI_STR)]
+    for r in rows:
+        lines.append(f"| {r['label']} | " + " | ".join(pm(r["P"][s0]) for s0 in PHI_STR) + " |")
+    for big in (32, 64):
+        lines.append(f"| paper's model, {big} r | " + " | ".join(
+            f"{float(model.P_S2(s0, big * p.r)):.3g}" for s0 in PHI_STR) + " |")
+    # the trend: one point per r_agg (the sets of one size pooled)
+    sizes = sorted({r["r"] for r in rows})
+    pooled = []
+    for size in sizes:
+        vals = [x["c2"] for r in rows if r["r"] == size for x in r["runs"]]
+        pooled.append((size,) + single_aggregate.mean_sd(vals)[:2])
+    lines += [""]
+    if len(sizes) >= 2:
+        f = power_fit([q[0] for q in pooled], [q[1] for q in pooled], [q[2] for q in pooled])
+        lines += [f"Power law c2 = exp(a) r_agg^b over {len(sizes)} sizes "
+                  f"({', '.join(f'{q[0]:g} r' for q in pooled)}): b = {f['b']:.2f} ± "
+                  f"{f['b_sd']:.2f}; c2 would reach {PAPER_C2} at r_agg = {f['r12']:.3g} r "
+                  f"(1-sigma {f['r12_lo']:.3g}-{f['r12_hi']:.3g} r)."]
+        if f["dof"] == 0:
+            lines += ["With two sizes the line passes through both points: its range holds "
+                      "only the seeds' scatter, and whether c2 follows a power law at all is "
+                      "not tested. A third size is needed to tell."]
+    else:
+        lines += ["One size only: no trend."]
+    with open(os.path.join(outdir, "summary.md"), "w") as fh:
+        fh.write("\n".join(lines) + "\n")
+
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2))
+    series = {}
+    for r in rows:
+        ax.errorbar([r["r"]], [r["c2"][0]], yerr=[r["c2"][1] if np.isfinite(r["c2"][1]) else 0],
+                    fmt="o", capsize=3, label=f"{r['label']} (paper's laws)")
+        ax.errorbar([r["r"]], [r["c2_own"][0]],
+                    yerr=[r["c2_own"][1] if np.isfinite(r["c2_own"][1]) else 0], fmt="s",
+                    mfc="none", capsize=3, label=f"{r['label']} (own structure)")
+        series[r["label"]] = (r["r"], r["c2"][0])
+    ax.plot([32, 64], [PAPER_C2, PAPER_C2], "k*", ms=10, label="paper: 1.2 (32 r, 64 r)")
+    if len(sizes) >= 2:
+        xs = np.linspace(min(sizes) * 0.9, 70, 100)
+        ax.plot(xs, np.exp(f["a"]) * xs ** f["b"], "k:", lw=1, label="power-law fit")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("r_agg / r")
+    ax.set_ylabel("c2 implied by stage 2")
+    ax.legend(fontsize=7)
+    s = np.linspace(0.6, 1.3, 50)
+    for big, style in ((32, "k-"), (64, "k--")):
+        bx.plot(s, model.P_S2(s, big * p.r), style, lw=1, label=f"paper's model, {big} r")
+    for r in rows:
+        m = [r["P"][s0][0] for s0 in PHI_STR]
+        e = [r["P"][s0][1] if np.isfinite(r["P"][s0][1]) else 0 for s0 in PHI_STR]
+        bx.errorbar(PHI_STR, m, yerr=e, fmt="o-", capsize=3, label=r["label"])
+    bx.set_yscale("log")
+    bx.set_xlabel("phi_str")
+    bx.set_ylabel("P (Pa)")
+    bx.legend(fontsize=7)
+    fig.tight_layout()
+    png = os.path.join(outdir, "size_trend.png")
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+    out = plots.Plotted(png)
+    out.series = series
+    return {"summary": os.path.join(outdir, "summary.md"), "figure": out}
+
+
+def _size_trend(a):
+    groups = {}
+    for spec in a.runs:
+        r_r, dirs = float(spec[0]), spec[1:]
+        label = f"{r_r:g} r" if f"{r_r:g} r" not in groups else f"{r_r:g} r ({len(groups)})"
+        groups[label] = (r_r, dirs)
+    for spec in a.wide or ():
+        groups[f"{float(spec[0]):g} r, wide"] = (float(spec[0]), spec[1:])
+    singles = {float(spec[0]): spec[1:] for spec in a.single or ()}
+    for path in report(groups, singles, a.out).values():
+        print(f"wrote {path}")
+
+
+def register(sub):
+    s = sub.add_parser("size-trend", help="c2 and the in-pile force law against r_agg, and "
+                       "the stage-2 pressure against the paper's model at 32 r and 64 r")
+    s.add_argument("--runs", nargs="+", action="append", required=True,
+                   metavar=("R_AGG", "DIR"), help="r_agg (grain radii), then its pile runs")
+    s.add_argument("--wide", nargs="+", action="append", metavar=("R_AGG", "DIR"),
+                   help="piles of another width, shown as their own set")
+    s.add_argument("--single", nargs="+", action="append", metavar=("R_AGG", "CSV"),
+                   help="r_agg, then single-aggregate force.csv files (its force law)")
+    s.add_argument("--out", required=True)
+    s.set_defaults(run=_size_trend)
