@@ -5,8 +5,8 @@
 #  - no step is missing or repeated in compression.txt, totals.txt,
 #    angles.txt, section.txt and contacts.dump;
 #  - the run reached phi_end;
-#  - the killed run's rows equal those of a run never killed, to round-off;
-#  - its last resume equals a run from the same restart file never killed;
+#  - its last resume equals a run from the same restart file never killed
+#    (and, printed, how far the killed run follows the run never killed);
 #  - every restart file cut short was found and set aside.
 #   tests/faults/kill-resume.sh KILLS [NP] [WORKDIR] [TAU]
 # Prints the counts and exits 1 on a failure. CI runs it with a few kills;
@@ -108,16 +108,19 @@ PY
 else
   echo "the last segment started afresh (no readable restart file was left)"
 fi
-# against the run never killed: the resumed run continues each step it
-# resumed from (pair aggjkr's exact continuation), so to round-off, which
-# in compression.txt's 6 significant digits is a last digit at most
-/usr/bin/python3 - "$work/whole/compression.txt" "$work/killed/compression.txt" <<'PY' || rc=1
+# against the run never killed, for the record: each resume continues its
+# step to round-off (tests/python/test_resume.py: 2e-13 over 400 steps),
+# but this fast squeeze of 8600 grains amplifies round-off (contacts that
+# break a step earlier or later) until whole runs part, as two uninterrupted
+# runs on different rank counts do; the exact check is the one above
+/usr/bin/python3 - "$work/whole/compression.txt" "$work/killed/compression.txt" <<'PY'
 import sys, numpy as np
 a, b = (np.loadtxt(f) for f in sys.argv[1:3])
-d = np.abs(a - b).max(axis=0) / (np.abs(a).max(axis=0) + 1e-300)
-print(f"against the run never killed: largest relative difference {d.max():.2e} "
-      f"(P_top {d[4]:.2e}, t, L_z and phi {d[1:4].max():.1e})")
-sys.exit(0 if d.max() < 1e-5 else 1)
+d = np.abs(a - b) / (np.abs(a).max(axis=0) + 1e-300)
+first = np.argmax(d.max(axis=1) > 1e-5) if (d.max(axis=1) > 1e-5).any() else len(d)
+print(f"against the run never killed: the same to compression.txt's 6 digits up to step "
+      f"{a[first - 1, 0]:.0f} of {a[-1, 0]:.0f}, then parting by round-off growth "
+      f"(largest difference {d.max():.2e} of a column's largest value)")
 PY
 echo "kills: $killed ($truncated in write_restart), starts: $resumes, restart files found incomplete and set aside: $incomplete"
 [ "$incomplete" -ge "$truncated" ] || { echo "FAILED: $truncated restart files cut short, $incomplete set aside"; rc=1; }
