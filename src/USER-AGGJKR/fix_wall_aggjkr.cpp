@@ -210,9 +210,10 @@ void FixWallAggJKR::init()
   if (resume && !restored)
     error->all(FLERR,
                "Fix wall/aggjkr {}: 'resume yes', but no state of a fix wall/aggjkr with ID {} was "
-               "read from a restart file: the file was written by another deck, or the fix ID "
-               "changed. Give a restart file written with this fix, or drop 'resume yes' to "
-               "start the squeeze anew",
+               "read from a restart file: the file was written by another deck, the fix ID "
+               "changed, or (LAMMPS before 2Aug2023, which matches the style's suffix too) it "
+               "was written with -sf omp and read without, or the other way. Give a restart "
+               "file written with this fix, or drop 'resume yes' to start the squeeze anew",
                id, id);
   pair = PairAggJKR::instance(lmp, "Fix wall/aggjkr");
   // the walls' tangential model: the keyword's, else the pair's

@@ -486,6 +486,8 @@ write_data {data}
         lmp.close()
         text = open(log).read()
     assert "Not all mixed pair coeffs" not in text
+    if LAMMPS_DATE < 20230802:
+        return    # there the style cannot be defined before read_data (doc/pair_aggjkr.rst)
     lmp = new_lammps()
     lmp.commands_string(f"units si\natom_style sphere\natom_modify map array\n"
                         f"pair_style aggjkr\nread_data {data}\ncomm_modify vel yes\n"

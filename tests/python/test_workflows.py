@@ -163,11 +163,14 @@ thermo_style custom step c_sum
 create_bonds single/bond 1 1 2
 """
     if LAMMPS_DATE < 20230802:
+        # (compute reduce's 'inputs local' is newer than 29Sep2021)
+        old = deck.replace("compute sum all reduce sum c_pl inputs local\n", "").replace(
+            "thermo_style custom step c_sum\n", "")
         with tempfile.TemporaryDirectory() as d:
             log = os.path.join(d, "log.lammps")
             lmp = new_lammps(log)
             with pytest.raises(Exception):
-                lmp.commands_string(deck + "special_bonds lj 0 1 1 coul 1 1 1\nrun 0\n")
+                lmp.commands_string(old + "special_bonds lj 0 1 1 coul 1 1 1\nrun 0\n")
             lmp.close()
             assert "cannot exclude bonded pairs with special_bonds lj 0" in open(log).read()
         return
