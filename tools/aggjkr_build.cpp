@@ -74,6 +74,8 @@ struct Random {
 // is one or two layers in stage 2, where the mean-field P_S2 cannot apply.
 constexpr double PAPER_N_AGG = 200, PAPER_BOX = 12;
 constexpr long PAPER_ASPECT = -2;    // --n-agg paper, resolved against --box
+// the largest aggregate (grain radii) and box side (r_agg) the builder takes
+constexpr double MAX_R_AGG = 1000.0, MAX_BOX = 1000.0;
 
 struct Options {
   std::string mode, out;
@@ -125,8 +127,14 @@ Options parse(int argc, char **argv)
   }
   if (o.out.empty()) throw Failure("--out FILE is required");
   if (!(o.r_agg > 0)) throw Failure("--r-agg must be > 0 (aggregate radius in grain radii)");
-  if (!(o.radius > 0)) throw Failure("--radius must be > 0 (grain radius in metres)");
-  if (!(o.density > 0)) throw Failure("--density must be > 0");
+  // a CPE aggregate of r_agg grain radii holds about phi_agg r_agg^3 grains:
+  // 1000 r is 5e8 of them, beyond any data file LAMMPS would read here
+  if (!(o.r_agg <= MAX_R_AGG))
+    throw Failure("--r-agg must be at most 1000 (about 5e8 grains per aggregate)");
+  if (!(o.radius > 0 && std::isfinite(o.radius)))
+    throw Failure("--radius must be a finite number > 0 (grain radius in metres)");
+  if (!(o.density > 0 && std::isfinite(o.density)))
+    throw Failure("--density must be a finite number > 0");
   // the pair's rules: a material pair aggjkr would refuse is refused here
   const std::string problem = AggJKR::material_problem(o.material);
   if (!problem.empty()) throw Failure("material: " + problem);
@@ -134,6 +142,8 @@ Options parse(int argc, char **argv)
     throw Failure("--phi-agg must lie in (0, 0.7405], the close-packing limit");
   if (o.mode != "cpe" && !(o.box > 4))
     throw Failure("--box must exceed 4 (box side in r_agg; spheres must not meet two images)");
+  if (o.mode != "cpe" && !(o.box <= MAX_BOX))
+    throw Failure("--box must be at most 1000 (box side in r_agg)");
   if (o.mode == "rbd" && o.n_spheres < 1) throw Failure("--n-spheres must be >= 1");
   if (o.mode == "pile" && o.n_agg == PAPER_ASPECT)
     o.n_agg = std::max(1L, std::lround(PAPER_N_AGG / (PAPER_BOX * PAPER_BOX) * o.box * o.box));
@@ -556,6 +566,10 @@ int main(int argc, char **argv)
     return 1;
   } catch (const std::bad_alloc &) {
     std::fprintf(stderr, "aggjkr-build: error: out of memory\n");
+    return 1;
+  } catch (const std::exception &e) {    // e.g. a container asked for more than it can hold
+    std::fprintf(stderr, "aggjkr-build: error: the structure asked for cannot be built (%s)\n",
+                 e.what());
     return 1;
   }
 }

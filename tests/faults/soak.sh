@@ -35,6 +35,7 @@ log = open("log.lammps").read()
 mem = [float(m) for m in re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = [\d.]+ \| ([\d.]+)", log)]
 print(f"LAMMPS's memory estimate: {mem[0]:.3f} -> {mem[-1]:.3f} MB per rank" if mem else "no memory line")
 rss = np.atleast_1d(np.loadtxt("rss.txt")) / 1024.0
+rss = rss[1:] if len(rss) > 2 else rss    # the first sample: before LAMMPS has started
 n = max(len(rss) // 10, 1)
 print(f"resident memory: first tenth {rss[:n].mean():.1f} MB, last tenth {rss[-n:].mean():.1f} MB, "
       f"max {rss.max():.1f} MB ({len(rss)} samples)")

@@ -233,7 +233,11 @@ def test_pile_reads_into_lammps(pile):
 @pytest.mark.parametrize("args,needle", [
     (["cpe", "--r-agg", "-3"], "--r-agg must be > 0"),
     (["cpe", "--r-agg", "0"], "--r-agg must be > 0"),
-    (["cpe", "--r-agg", "16", "--radius", "0"], "--radius must be > 0"),
+    (["cpe", "--r-agg", "16", "--radius", "0"], "--radius must be a finite number > 0"),
+    # sizes no container holds (the fuzzer found an abort and a segfault)
+    (["cpe", "--r-agg", "1e300"], "--r-agg must be at most 1000"),
+    (["rbd", "--n-spheres", "5", "--r-agg", "inf", "--box", "6"], "--r-agg must be at most 1000"),
+    (["rbd", "--n-spheres", "5", "--r-agg", "8", "--box", "inf"], "--box must be at most 1000"),
     (["cpe", "--r-agg", "16", "--phi-agg", "0.75"], "close-packing"),
     (["cpe", "--r-agg", "8"], "aggregate too small"),
     (["rbd", "--n-spheres", "0", "--r-agg", "8"], "--n-spheres must be >= 1"),
