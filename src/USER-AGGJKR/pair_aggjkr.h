@@ -111,7 +111,7 @@ class PairAggJKR : public Pair {
   // fix AGGJKR_STATS at the steps a compute re-evaluates contacts, a run
   // ends or a restart file is written (see keep_force_velocities)
   std::vector<class Compute *> velocity_users;
-  bool velocities_every_step;    // compute pair/local: its steps are not announced
+  bool velocities_every_step;    // a compute calls single() at steps it does not announce
   void keep_force_velocities();
   const double *force_velocity(int i) const;
   bool begin_forces();
