@@ -168,14 +168,18 @@ int FixAggJKRStats::maxsize_restart()
    its start, before the integrator moves them on)
 ------------------------------------------------------------------------- */
 
+// grain i's velocity and spin (0 without per-atom spins) into row[i]
+static void copy_velocity(const Atom *atom, int i, double **row)
+{
+  for (int k = 0; k < 3; k++) {
+    row[i][k] = atom->v[i][k];
+    row[i][3 + k] = atom->omega_flag ? atom->omega[i][k] : 0.0;
+  }
+}
+
 void FixAggJKRStats::keep_force_velocities()
 {
-  double **v = atom->v, **omega = atom->omega;
-  for (int i = 0; i < atom->nlocal; i++)
-    for (int k = 0; k < 3; k++) {
-      force_velocities[i][k] = v[i][k];
-      force_velocities[i][3 + k] = atom->omega_flag ? omega[i][k] : 0.0;
-    }
+  for (int i = 0; i < atom->nlocal; i++) copy_velocity(atom, i, force_velocities);
   force_step = update->ntimestep;
 }
 
@@ -183,12 +187,7 @@ void FixAggJKRStats::keep_force_velocities()
 
 void FixAggJKRStats::post_run()
 {
-  double **v = atom->v, **omega = atom->omega;
-  for (int i = 0; i < atom->nlocal; i++)
-    for (int k = 0; k < 3; k++) {
-      end_velocities[i][k] = v[i][k];
-      end_velocities[i][3 + k] = atom->omega_flag ? omega[i][k] : 0.0;
-    }
+  for (int i = 0; i < atom->nlocal; i++) copy_velocity(atom, i, end_velocities);
   carried = true;
   armed = prepared = false;
 }
@@ -224,11 +223,7 @@ void FixAggJKRStats::prepare_continuation()
       same = same && v[i][k] == end_velocities[i][k];
       if (atom->omega_flag) same = same && omega[i][k] == end_velocities[i][3 + k];
     }
-    if (same) continue;
-    for (int k = 0; k < 3; k++) {
-      force_velocities[i][k] = v[i][k];
-      force_velocities[i][3 + k] = atom->omega_flag ? omega[i][k] : 0.0;
-    }
+    if (!same) copy_velocity(atom, i, force_velocities);
   }
   AggJKRCompat::forward_comm_fix(comm, this);
   prepared = true;
