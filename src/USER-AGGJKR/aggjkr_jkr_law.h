@@ -128,6 +128,11 @@ inline double contact_radius_root(double s)
   return 0.5 * (u + std::sqrt(clamp_positive(w)));
 }
 
+/* The largest s = delta/delta0 that contact_radius_root() takes: its float
+   estimate of 1/cbrt(q), q ~ (s/9)^1.5, overflows near s = 4e26, and up
+   to 1e25 the root solves 3y^4 - 2y = s to 5e-16 (tests/unit). */
+constexpr double MAX_REDUCED_COMPRESSION = 1.0e25;
+
 /* x = a/a0 on the stable branch for s = delta/delta0 >= -BREAK_RATIO. */
 inline double contact_radius_ratio(double s)
 {

@@ -60,6 +60,37 @@ inline std::string material_problem(const Material &m)
   return why.str();
 }
 
+// Why a contact of reduced radius Rstar, compressed by at most max_overlap
+// (the sum of the radii for two grains, the radius at a flat wall), is
+// outside what the law describes, as a phrase; empty if it is not. Each
+// limit keeps a run from hanging or printing NaN on values that pass
+// material_problem() but not with grains of this size:
+// - a0 <= R*: JKR's contact radius is small against the body (ice grains
+//   of 0.1 um have a0/R* = 0.25); beyond it the break distance and the
+//   cutoff grow past the grains (E = 0.25 Pa puts it at 1e-4 m);
+// - every overlap within MAX_REDUCED_COMPRESSION delta0, where the closed
+//   form is exact (E = 1e300 or gamma = 1e-300 give delta0 ~ 1e-200 m);
+// - xi_r_crit <= R*, a rolling displacement below the grain's size, for
+//   contacts that roll (roll_crit > 0).
+inline std::string contact_problem(const Contact &c, double Rstar, double max_overlap,
+                                   double roll_crit)
+{
+  std::ostringstream why;
+  why.precision(4);
+  if (!(c.a0 <= Rstar))
+    why << "contact radius a0 = " << c.a0 << " > reduced radius R* = " << Rstar
+        << " (JKR needs a << R): E is too small or gamma too large";
+  else if (!(max_overlap <= MAX_REDUCED_COMPRESSION * c.delta0 && c.Fc > 0.0 &&
+             std::isfinite(c.Fc)))
+    why << "delta0 = " << c.delta0 << " is out of the contact law's range (an overlap of "
+        << max_overlap << " would be more than " << MAX_REDUCED_COMPRESSION
+        << " delta0, where its closed form ends): E is too large or gamma too small";
+  else if (roll_crit > 0.0 && !(roll_crit <= Rstar))
+    why << "xi_r_crit = " << roll_crit << " > reduced radius R* = " << Rstar
+        << " (the critical rolling displacement of ice: 8e-10 m)";
+  return why.str();
+}
+
 // One line of a material file, 'name E nu gamma C_D [xi_r_crit]' (comments
 // already stripped): the name and the material, or the problem with the line.
 inline std::string parse_material_line(const std::string &line, std::string &name,

@@ -104,20 +104,13 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
       m.nu = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
       m.gamma = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
       m.damping = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
+      iarg += 5;
+      // optional: the critical rolling displacement, for tangential wada
+      if (iarg < narg && utils::is_double(arg[iarg]))
+        m.roll_crit = utils::numeric(FLERR, arg[iarg++], false, lmp);
       const std::string problem = AggJKR::material_problem(m);
       if (!problem.empty()) error->all(FLERR, "fix wall/aggjkr material: {}", problem);
       wall_material.assign(1, m);
-      iarg += 5;
-      // optional: the critical rolling displacement, for tangential wada
-      if (iarg < narg && utils::is_double(arg[iarg])) {
-        wall_material[0].roll_crit = utils::numeric(FLERR, arg[iarg], false, lmp);
-        if (wall_material[0].roll_crit <= 0.0)
-          error->all(FLERR,
-                     "fix wall/aggjkr material: critical rolling displacement xi_r_crit = {} "
-                     "must be > 0 (Wada et al. 2007 use 8e-10 m for ice)",
-                     wall_material[0].roll_crit);
-        iarg++;
-      }
     } else if (key == "tangential") {
       if (iarg + 2 > narg) error->all(FLERR, "tangential needs none or wada: {}", usage);
       const std::string model = arg[iarg + 1];
@@ -289,6 +282,42 @@ void FixWallAggJKR::init()
    not move)
 ------------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   each grain's wall contact within the law's range (aggjkr_material.h):
+   a flat wall has R* = r and overlaps up to r
+------------------------------------------------------------------------- */
+
+void FixWallAggJKR::check_contact_range()
+{
+  tagint outside = 0;    // the largest ID of a grain outside the range
+  int outside_i = -1;
+  std::string why;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit) || !type_has_wall[atom->type[i]]) continue;
+    const double r = atom->radius[i];
+    const std::string problem = AggJKR::contact_problem(
+        wall_contact(atom->type[i], r), r, r,
+        frictional ? type_wall[atom->type[i]].roll_crit : 0.0);
+    if (!problem.empty() && atom->tag[i] > outside) {
+      outside = atom->tag[i];
+      outside_i = i;
+      why = problem;
+    }
+  }
+  tagint outside_all = 0;
+  MPI_Allreduce(&outside, &outside_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (!outside_all) return;
+  // the grain's owner words the message; the others wait for it there
+  if (outside == outside_all)
+    error->one(FLERR,
+               "Fix wall/aggjkr {}: {}, for atom {} (type {}, radius {:.4g}) at a wall. Check "
+               "the materials' units and the grains' diameters",
+               id, why, outside, atom->type[outside_i], atom->radius[outside_i]);
+  MPI_Barrier(world);
+}
+
+/* ---------------------------------------------------------------------- */
+
 void FixWallAggJKR::check_damping_step()
 {
   double rate = 0.0;
@@ -318,6 +347,7 @@ void FixWallAggJKR::setup(int /*vflag*/)
     check_contacts_restored();
   }
   checked_start = true;
+  check_contact_range();
   check_damping_step();
   apply_walls(false);
 }

@@ -158,6 +158,7 @@ class FixWallAggJKR : public Fix {
   void reduce();
   void apply_walls(bool step_taken);
   void check_grains_inside();
+  void check_contact_range();
   void check_damping_step();
   void check_contacts_restored();
 };

@@ -489,6 +489,7 @@ double PairAggJKR::init_one(int i, int j)
     // both types are alike, and (delta0 grows with R*) the break distance
     const Contact c = pair_contact(i, j, type_rmax[i], type_rmax[j]);
     fixed_contact[i][j] = fixed_contact[j][i] = c;
+    check_contact_range(i, j);
     cut = type_rmax[i] + type_rmax[j] - c.delta_c;
     if (frictional()) {
       if (roll_crit_ij[i][j] <= 0.0)
@@ -503,6 +504,32 @@ double PairAggJKR::init_one(int i, int j)
   }
   style_pair[i * (atom->ntypes + 1) + j] = 1;
   return cut;
+}
+
+/* ----------------------------------------------------------------------
+   the law's range at both ends of the grains' sizes: a0/R* is largest for
+   the smallest grains, the overlap in units of delta0 for the largest.
+   Before the neighbor lists are built: a cutoff past the grains (E too
+   small) would hang the run in LAMMPS's binning and communication
+------------------------------------------------------------------------- */
+
+void PairAggJKR::check_contact_range(int i, int j)
+{
+  // a type with no grains yet has only the radius fix pour will insert
+  auto smallest = [this](int t) { return type_rmin[t] < BIG ? type_rmin[t] : type_rmax[t]; };
+  const double radii[2][2] = {{smallest(i), smallest(j)}, {type_rmax[i], type_rmax[j]}};
+  for (const auto &r : radii) {
+    const double rstar = AggJKR::reduced_radius(r[0], r[1]);
+    const std::string why =
+        AggJKR::contact_problem(pair_contact(i, j, r[0], r[1]), rstar, r[0] + r[1],
+                                frictional() ? roll_crit_ij[i][j] : 0.0);
+    if (!why.empty())
+      error->all(FLERR,
+                 "Pair aggjkr: {}, for grains of types {} {} with radii {:.4g} and {:.4g}. "
+                 "Check the material's units (the file's UNITS tag, or SI) and the grains' "
+                 "diameters",
+                 why, i, j, r[0], r[1]);
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -181,6 +181,7 @@ class PairAggJKR : public Pair {
   AggJKR::Tangential tangential_of(int, int, const AggJKR::Contact &, double, double) const;
   void check_friction_setup();
   void check_timestep();
+  void check_contact_range(int, int);
   void find_uniform_type();
   void check_threads_and_cores();
   void check_radii_within_cutoff();

@@ -98,11 +98,6 @@ void PairAggJKR::coeff(int narg, char **arg)
     m.gamma = utils::numeric(FLERR, arg[4], false, lmp);
     m.damping = utils::numeric(FLERR, arg[5], false, lmp);
     m.roll_crit = narg == 7 ? utils::numeric(FLERR, arg[6], false, lmp) : 0.0;
-    if (narg == 7 && m.roll_crit <= 0.0)
-      error->all(FLERR,
-                 "pair aggjkr: critical rolling displacement xi_r_crit = {} must be > 0 (types "
-                 "{} {}); Wada et al. 2007 use 8e-10 m for ice",
-                 m.roll_crit, arg[0], arg[1]);
     int count = 0;
     for (int i = ilo; i <= ihi; i++)
       for (int j = MAX(jlo, i); j <= jhi; j++) {

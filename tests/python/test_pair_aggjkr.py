@@ -308,6 +308,8 @@ def test_agrees_with_stock_granular_on_aggregate(tmp_path, aggregate):
     assert np.abs(a - b).max() <= 1e-10 * scale, np.abs(a - b).max() / scale
 
 
+SIZED = "comm_modify vel yes\nset group all diameter 2e-7\nset group all density 1000"
+
 BAD_SETUP = """
 units si
 atom_style {style}
@@ -337,6 +339,13 @@ run 0
     # refused before LAMMPS's communication tries ~1e6 periodic images
     ("sphere", "comm_modify vel yes\nset group all diameter 1.0", "1 1 7e9 0.25 0.1 0.7",
      "diameters up to 1, not less than the periodic"),
+    # valid materials, but not for grains of 0.1 um: E = 0.25 Pa gives a0 of
+    # 38 um (a cutoff that hung LAMMPS's binning), E = 1e300 or gamma = 1e-300
+    # a delta0 below 1e-200 m (NaN at the first step)
+    ("sphere", SIZED, "1 1 0.25 0.25 0.1 0.7", "> reduced radius"),
+    ("sphere", SIZED, "1 1 7e9 0.25 1e3 0.7", "> reduced radius"),
+    ("sphere", SIZED, "1 1 1e300 0.25 0.1 0.7", "out of the contact law's range"),
+    ("sphere", SIZED, "1 1 7e9 0.25 1e-300 0.7", "out of the contact law's range"),
 ])
 def test_bad_input(style, extra, coeff, needle):
     lmp = new_lammps()

@@ -310,8 +310,12 @@ SIZED = "set group all diameter 2e-7\nset group all density 1000"
     # atom_style atomic has neither radius nor omega: the radius check comes first
     ("atomic", "mass 1 4e-18", "tangential wada", "* * {ice} ice", "atom_style sphere"),
     ("sphere", SIZED, "tangential wada", "1 1 7e9 0.25 0.1 0.7", "xi_r_crit"),
-    ("sphere", SIZED, "tangential wada", "1 1 7e9 0.25 0.1 0.7 0", "must be > 0"),
-    ("sphere", SIZED, "tangential wada", "1 1 7e9 0.25 0.1 0.7 -8e-10", "must be > 0"),
+    # 0 is 'none given', which tangential wada cannot use
+    ("sphere", SIZED, "tangential wada", "1 1 7e9 0.25 0.1 0.7 0", "needs the critical rolling"),
+    ("sphere", SIZED, "tangential wada", "1 1 7e9 0.25 0.1 0.7 -8e-10", "must be >= 0"),
+    # finite, but past the grains' size (the geometric mean of 1e300 overflows)
+    ("sphere", SIZED, "tangential wada", "1 1 7e9 0.25 0.1 0.7 1e-6", "> reduced radius"),
+    ("sphere", SIZED, "tangential wada", "1 1 7e9 0.25 0.1 0.7 1e300", "> reduced radius"),
     ("sphere", SIZED, "tangential wada", "1 1 7e9 0.6 0.1 0.7 8e-10", "Poisson ratio"),
     ("sphere", SIZED, "tangential coulomb", "* * {ice} ice", "unknown tangential model"),
     ("sphere", SIZED, "tangential", "* * {ice} ice", "tangential needs a model"),

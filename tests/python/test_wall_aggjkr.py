@@ -218,6 +218,13 @@ run {steps}
     ("f", 5e-7, "* * {ice} ice", "zlo 0 zhi 9e-7 squeeze spiral 1", 0, "Unknown squeeze mode"),
     ("f", 5e-7, "* * {ice} ice", "zlo 0 zhi 9e-7 colour red", 0, "Unknown fix wall/aggjkr keyword"),
     ("f", 5e-7, "* * {ice} ice", "zhi 9e-7", 0, "needs zlo and zhi"),
+    ("f", 5e-7, "* * {ice} ice", "zlo 0 zhi 9e-7 material 7e9 0.25 0.1 0.7 -8e-10", 0,
+     "must be >= 0"),
+    # a valid material that the grains' size puts outside the law (aggjkr_material.h)
+    ("f", 5e-7, "* * {ice} ice", "zlo 0 zhi 9e-7 material 0.25 0.25 0.1 0.7", 0,
+     "> reduced radius"),
+    ("f", 5e-7, "* * {ice} ice", "zlo 0 zhi 9e-7 material 1e300 0.25 0.1 0.7", 0,
+     "out of the contact law's range"),
 ])
 def test_bad_input(zb, z, coeff, args, steps, needle):
     lmp = new_lammps()

@@ -2,6 +2,7 @@
 // Unit tests of the JKR contact law (src/USER-AGGJKR/aggjkr_jkr_law.h)
 // against the paper's Table 1 and the law's own analytic properties.
 #include "aggjkr_jkr_law.h"
+#include "aggjkr_material.h"
 
 #include <gtest/gtest.h>
 
@@ -50,9 +51,9 @@ TEST(JKRLaw, ModulusIsHalfOfRigidWallModulus)
 {
   // a grain on a rigid body deforms alone: E* = E / (1 - nu^2), 7.4667 GPa
   // for ice; two like grains share the deformation, which halves it
-  const double rigid = reduced_modulus(E, nu, 1.0e300, 0.3);
-  EXPECT_NEAR(rigid / 1e9, 7.46667, 1e-5);
-  EXPECT_NEAR(reduced_modulus(E, nu, E, nu), 0.5 * rigid, 1e-9 * rigid);
+  // (7 GPa / 0.9375 and half of it, by hand)
+  EXPECT_NEAR(reduced_modulus(E, nu, 1.0e300, 0.3) / 1e9, 7.466667, 1e-6);
+  EXPECT_NEAR(reduced_modulus(E, nu, E, nu) / 1e9, 3.733333, 1e-6);
 }
 
 TEST(JKRLaw, BreakConstants)
@@ -183,6 +184,42 @@ TEST(JKRLaw, ContactRadiusAgainstNewtonSolution)
     worst = std::fmax(worst, (double) std::fabs((x - y * y) / (y * y)));
   }
   EXPECT_LT(worst, 1e-14);
+}
+
+TEST(JKRLaw, ClosedFormToItsRangeEnd)
+{
+  // deep compression up to MAX_REDUCED_COMPRESSION, the limit that
+  // contact_problem() imposes: the root solves 3y^4 - 2y = s to round-off
+  // (residual in long double); past the float estimate's overflow it fails,
+  // which is why the limit exists
+  double worst = 0.0;
+  for (double s = 100.0; s <= MAX_REDUCED_COMPRESSION; s *= 1.37) {
+    const long double y = contact_radius_root(s);
+    worst = std::fmax(worst, (double) std::fabs((3 * y * y * y * y - 2 * y - s) / s));
+  }
+  EXPECT_LT(worst, 2e-15);
+  EXPECT_FALSE(std::isfinite(contact_radius_root(1e30)));
+}
+
+TEST(JKRLaw, RangeOfGrainSizes)
+{
+  // ice grains of 0.1 um lie inside the law's range (Table 1: a0/R* = 12.37/50); 1 mm
+  // grains with E = 100 GPa too; a0 passes R* for ice grains below
+  // R* = 9 pi gamma / E* = 0.76 nm (a0/R* = (9 pi gamma / (E* R*))^(1/3)),
+  // and delta0 falls below 1e-25 of the overlap for E of 1e300
+  const double Es = reduced_modulus(E, nu, E, nu);
+  EXPECT_EQ(contact_problem(pair_contact(), 0.5 * r, 2 * r, 8e-10), "");
+  EXPECT_NEAR(pair_contact().a0 / (0.5 * r), 12.37 / 50.0, 1e-4);
+  EXPECT_EQ(contact_problem(make_contact(5e-4, 1e11, 0.1, 0.0), 5e-4, 2e-3, 0.0), "");
+  const double tiny = 0.5e-9;
+  EXPECT_NE(contact_problem(make_contact(tiny, Es, gamma_ice, C_D), tiny, 4 * tiny, 0.0)
+                .find("> reduced radius"), std::string::npos);
+  const double small = 1.0e-9;
+  EXPECT_EQ(contact_problem(make_contact(small, Es, gamma_ice, C_D), small, 4 * small, 0.0), "");
+  EXPECT_NE(contact_problem(make_contact(0.5 * r, 1e300, gamma_ice, C_D), 0.5 * r, 2 * r, 0.0)
+                .find("out of the contact law's range"), std::string::npos);
+  EXPECT_NE(contact_problem(pair_contact(), 0.5 * r, 2 * r, 1e-6).find("xi_r_crit"),
+            std::string::npos);
 }
 
 TEST(JKRLaw, ClampPositive)
