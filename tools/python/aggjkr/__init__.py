@@ -5,7 +5,8 @@ of Arakawa, Furuichi & Nishiura for hierarchical granular piles.
 Laid out by role:
   physics/  jkr, model, fit            the laws and the model, no files
   io/       readers, datafile, pile_run   what LAMMPS and aggjkr-build write
-  reports/  single_aggregate, friction, pile_report, pile_model,
-            pile_compare, model_report, plots   figures and tables
-  cli       python3 -m aggjkr COMMAND (each report registers its commands)
+  reports/  single_aggregate, friction, pile_report, pile_compare,
+            size_trend, model_report (each registers its commands);
+            pile_model, plots, text (shared)   figures and tables
+  cli       python3 -m aggjkr COMMAND
 """

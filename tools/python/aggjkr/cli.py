@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """python3 -m aggjkr COMMAND ... (or the 'aggjkr' command of a pip install).
 
-Each report module registers its own subcommands; 'python3 -m aggjkr
-COMMAND -h' gives one command's options. CSV is what examples/single-aggregate
+The report modules in COMMANDS register their own subcommands; 'python3 -m
+aggjkr COMMAND -h' gives one command's options. CSV is what examples/single-aggregate
 writes (delta_wall, F_top, F_bottom, Z_agg); --r-agg is in grain radii (0.1 um).
 """
 import argparse
