@@ -403,3 +403,26 @@ def test_in_run_contact_force_is_what_the_pair_applied(tmp_path, where, pair_loc
     pl = block_at(str(tmp_path / "pl.dump"), "ENTRIES", 3)
     assert pl.shape[0] == 1 and pl[0, 0] == pytest.approx(2e-7, rel=0.02)
     assert pl[0, 1] == pytest.approx(abs(f1[0]), rel=1e-12)
+
+
+def test_in_run_contact_force_under_fix_deform_remap_v(tmp_path):
+    """The same check in a box sheared at xy erate 1e7 /s with remap v: a
+    ghost that crosses the y boundary carries the box's shear velocity
+    (10 m/s in x here), and the contact's normal has an x part, so a kept
+    ghost velocity without that shift would change the damping force."""
+    deck = (APPROACH.replace("region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7",
+                             "region box prism -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7 0 0 0")
+            .replace("create_atoms 1 single {x1} 0 0", "create_atoms 1 single -0.4e-7 -4.1e-7 0")
+            .replace("create_atoms 1 single {x2} 0 0", "create_atoms 1 single 0.4e-7 4.1e-7 0")
+            .replace("set atom 1 vx {v1}", "set atom 1 vy -2")
+            .replace("set atom 2 vx {v2}", "set atom 2 vy 2")
+            .replace("fix nve all nve", "fix nve all nve\nfix shear all deform 1 xy erate 1e7 remap v"))
+    rc, out = run_lmp(deck.format(procs="", ice=ICE_FILE, pair_local=""), str(tmp_path), 1)
+    assert rc == 0, out
+    grains = block_at(str(tmp_path / "grains.dump"), "ATOMS", 3)
+    f1 = grains[np.argsort(grains[:, 0])][0, 1:4]
+    # the normal runs from grain 1 to grain 2's image below it: (0.8, 1.8)/|.|
+    assert abs(f1[0]) > 1e-9 and abs(f1[1]) > 1e-9
+    agg = block_at(str(tmp_path / "agg.dump"), "ENTRIES", 3)
+    assert agg.shape[0] == 1 and tuple(agg[0, :2]) == (1, 2)
+    np.testing.assert_allclose(agg[0, 2:5], f1, rtol=1e-12, atol=1e-12 * np.abs(f1).max())

@@ -16,7 +16,7 @@ import os
 import numpy as np
 import pytest
 
-from conftest import BIN, ICE_FILE, run_lmp
+from conftest import BIN, ICE_FILE, roots_force, run_lmp
 
 SETUP = """
 fix walls all wall/aggjkr zlo 0 zhi $(zhi:%.17g) squeeze exp 2e-7 tangential {tangential} {resume}
@@ -122,3 +122,73 @@ def test_resume_under_the_other_wall_style_says_so(tmp_path, pile7):
     # LAMMPS 29Sep2021 matches the suffix for global state too: the fix then
     # has no state at all, and says so
     assert rc != 0 and errors and "-sf omp" in errors[-1], out[-2000:]
+
+
+# two grains meeting across the y boundary of a box that fix deform shears
+# with remap v: a ghost's velocity there carries the box's shear velocity
+SHEARED = """units si
+atom_style sphere
+atom_modify map array
+boundary p p p
+region box prism -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7 0 0 0
+create_box 1 box
+create_atoms 1 single -0.4e-7 -4.1e-7 0
+create_atoms 1 single 0.4e-7 4.1e-7 0
+set group all diameter 2e-7
+set group all density 917
+set atom 1 vy -2
+set atom 2 vy 2
+timestep 2e-11
+"""
+SHEAR_SETUP = """comm_modify vel yes
+neighbor 2e-8 bin
+pair_style aggjkr
+pair_coeff * * {ice} ice
+fix nve all nve
+fix shear all deform 1 xy erate 1e7 remap v
+dump grains all custom 1 grains.dump id x y z vx vy vz fx fy fz
+dump_modify grains format float %.17g
+"""
+
+
+def test_resume_in_a_sheared_box_uses_the_ghosts_shear_velocity(tmp_path):
+    """The resumed run's setup force is the JKR force (numpy's roots) plus
+    the damping C_D a d(delta)/dt at the half-step velocities of the step
+    that wrote the file, with grain 2's image below grain 1 moving at the
+    box's shear velocity, 10 m/s in x, beside its own (remap v); the
+    contact's normal has an x part, so that shift is a third of the
+    approach rate. The continuation hands the ghost the kept velocity as a
+    change from its own, which carries the shift; as a value it lost it.
+    (Fix deform changes the box after each step's forces, so a setup sees
+    the box one step on from the one the forces before it saw: for any pair
+    style a resumed run is not the uninterrupted one here. And the resumed
+    run must take steps: fix deform's rates are zero for 'run 0'.)"""
+    from test_aggregate_forces import block_at
+    from conftest import ICE_PAIR, R_GRAIN
+    for d in ("first", "resumed"):
+        os.makedirs(tmp_path / d)
+    first = SHEARED + SHEAR_SETUP + "run 3\nwrite_restart sheared.restart\n"
+    resumed = "units si\nread_restart ../first/sheared.restart\n" + SHEAR_SETUP + "run 3\n"
+    rc, out = run_lmp(first.format(ice=ICE_FILE), str(tmp_path / "first"), 1)
+    assert rc == 0, out
+    rc, out = run_lmp(resumed.format(ice=ICE_FILE), str(tmp_path / "resumed"), 1)
+    assert rc == 0, out
+    end = block_at(str(tmp_path / "first" / "grains.dump"), "ATOMS", 3)
+    end = end[np.argsort(end[:, 0])]
+    x, v, f = end[:, 1:4], end[:, 4:7], end[:, 7:10]
+    mass = 917 * 4 / 3 * np.pi * R_GRAIN ** 3
+    v_half = v - 0.5 * 2e-11 * f / mass         # nve's second half-kick undone
+    ly, erate = 1e-6, 1e7
+    tilt = 3 * 2e-11 * erate * ly               # the box after 3 steps
+    image = x[1] - np.array([tilt, ly, 0.0])    # grain 2 one period below
+    v_image = v_half[1] - np.array([erate * ly, 0.0, 0.0])
+    d = image - x[0]
+    n = d / np.linalg.norm(d)
+    delta = 2 * R_GRAIN - np.linalg.norm(d)
+    rate = -np.dot(v_image - v_half[0], n)
+    assert abs(n[0]) > 0.3 and 0 < delta and abs(erate * ly * n[0]) > 0.3 * abs(rate)
+    F = roots_force(ICE_PAIR, delta / ICE_PAIR.delta0) + \
+        ICE_PAIR.damping * ICE_PAIR.contact_radius(delta) * rate
+    setup = block_at(str(tmp_path / "resumed" / "grains.dump"), "ATOMS", 3)
+    setup = setup[np.argsort(setup[:, 0])]
+    np.testing.assert_allclose(setup[0, 7:10], -F * n, rtol=1e-9, atol=1e-9 * abs(F))

@@ -538,3 +538,72 @@ def test_damping_that_diverges_at_this_timestep_is_refused(where):
     lmp.commands_string(deck.format(cd="10"))
     assert np.isfinite(force_on(lmp, 2)).all()
     lmp.close()
+
+
+def test_periodic_box_check_covers_only_the_aggjkr_types():
+    """Under hybrid, a type of another sub-style may hold grains as wide as
+    the box (pair zero needs no radius); the check that a grain would touch
+    its own periodic image is for aggjkr's grains, and still catches them."""
+    deck = grain_box(types=2, grains=((1, 0, 0, 0), (1, 1.99e-7, 0, 0), (2, 0, 3e-7, 0))) + \
+        f"""set type {{big}} diameter 2e-6
+pair_style hybrid aggjkr zero 1e-7
+pair_coeff * * aggjkr {ICE_FILE} ice NULL
+pair_coeff 1 2 zero
+pair_coeff 2 2 zero
+run 0
+"""
+    lmp = new_lammps()
+    lmp.commands_string(deck.format(big=2))
+    assert force_on(lmp, 2)[0] != 0
+    lmp.close()
+    raises(deck.format(big=1), "not less than the periodic box length")
+
+
+def test_divergent_damping_is_refused_only_for_runs_that_take_steps(tmp_path):
+    """C_D = 1e10 (dt x rate > 2): run 0 and write_data integrate nothing
+    and go through; the run that takes steps is refused."""
+    deck = grain_box("p p f", grains=((0, 0, -3.99e-7), (1.99e-7, 0, -3.99e-7))) + \
+        "pair_style aggjkr\npair_coeff 1 1 7e9 0.25 0.1 1e10\nfix nve all nve\nrun 0\n" + \
+        f"write_data {tmp_path / 'pile.data'}\n"
+    lmp = new_lammps()
+    lmp.commands_string(deck)
+    assert np.isfinite(force_on(lmp, 2)).all()
+    with pytest.raises(Exception) as err:
+        lmp.command("run 10")
+    lmp.close()
+    assert "the damping of types 1 1 slows a contact" in str(err.value)
+    assert (tmp_path / "pile.data").exists()
+
+
+def test_rerun_gives_the_runs_forces(tmp_path):
+    """rerun skips Pair::setup(): the force loop must still find its one-type
+    fast path and must not continue a kept step. Without damping the forces
+    depend on positions only, so rerunning a run's dump gives its forces."""
+    run = grain_box(grains=((0, 0, 0), (1.99e-7, 0, 0), (0, 1.99e-7, 0))) + f"""
+pair_style aggjkr
+pair_coeff 1 1 7e9 0.25 0.1 0
+set atom 2 vx -1
+fix nve all nve
+dump d all custom 5 run.dump id x y z vx vy vz fx fy fz
+dump_modify d format float %.17g
+run 20
+"""
+    rerun = grain_box(grains=((0, 0, 0), (1.99e-7, 0, 0), (0, 1.99e-7, 0))) + f"""
+pair_style aggjkr
+pair_coeff 1 1 7e9 0.25 0.1 0
+dump d all custom 5 rerun.dump id fx fy fz
+dump_modify d format float %.17g
+rerun run.dump dump x y z vx vy vz
+"""
+    rc, out = run_lmp(run, str(tmp_path))
+    assert rc == 0, out
+    rc, out = run_lmp(rerun, str(tmp_path))
+    assert rc == 0, out
+    from test_aggregate_forces import block_at
+    for step in (5, 10, 15, 20):
+        a = block_at(str(tmp_path / "run.dump"), "ATOMS", step)
+        b = block_at(str(tmp_path / "rerun.dump"), "ATOMS", step)
+        a, b = a[np.argsort(a[:, 0])], b[np.argsort(b[:, 0])]
+        assert np.abs(a[:, 7:10]).max() > 1e-9
+        np.testing.assert_allclose(b[:, 1:4], a[:, 7:10], rtol=1e-12,
+                                   atol=1e-12 * np.abs(a[:, 7:10]).max())
