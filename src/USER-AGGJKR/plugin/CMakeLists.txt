@@ -19,6 +19,9 @@ endif()
 
 set(pkg "${CMAKE_CURRENT_SOURCE_DIR}/..")
 file(GLOB pkg_sources CONFIGURE_DEPENDS "${pkg}/*.cpp")
+# not the granular sub-models: LAMMPS registers those only at its own build
+# (style_gran_sub_mod.h); a plugin has no way to add them
+list(FILTER pkg_sources EXCLUDE REGEX "/gran_sub_mod_[^/]*[.]cpp$")
 add_library(aggjkrplugin MODULE aggjkr_plugin.cpp ${pkg_sources})
 target_include_directories(aggjkrplugin PRIVATE "${pkg}" "${AGGJKR_LAMMPS_TREE}/src")
 # LAMMPS_EXCEPTIONS matches the class layout of a 29Sep2021 LAMMPS built with

@@ -1,0 +1,423 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
+"""The granular sub-models 'aggjkr' (normal) and 'aggjkr' (damping),
+doc/gran_sub_mod_aggjkr.rst: pair_style granular and fix wall/gran with
+them give pair aggjkr's and fix wall/aggjkr's forces and contacts to
+round-off: two grains driven through approach, compression, pull-off at
+delta_c and re-touch, a free collision, squeezed piles (monodisperse;
+polydisperse with two materials, i.e. mixing) with newton on and off on 1
+and 2 ranks, and grains at flat walls. Only where LAMMPS has the sub-model
+framework (2Aug2023 or newer)."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+from conftest import BIN, ICE_PAIR, ICE_WALL, LAMMPS_DATE, R_GRAIN, new_lammps, run_lmp
+
+pytestmark = pytest.mark.skipif(
+    LAMMPS_DATE < 20230802,
+    reason=f"LAMMPS {LAMMPS_DATE} has no granular sub-model framework (GRANULAR/gran_sub_mod.h, "
+           "2Aug2023 or newer), so no 'aggjkr' sub-models")
+
+ICE = (7e9, 0.25, 0.1, 0.7168)         # E nu gamma C_D, potentials/ice.aggjkr
+OTHER = (9e9, 0.3, 0.08, 0.5)          # a second material, for mixing
+
+
+def granular_words(m, tangential="linear_nohistory 0 0"):
+    E, nu, gamma, cd = m
+    return f"aggjkr {E} {nu} {gamma} damping aggjkr {cd} tangential {tangential}"
+
+
+def pair_lines(style, materials=(ICE,)):
+    """pair_style and pair_coeff lines: pair aggjkr (frictionless) or pair
+    granular with the sub-models, one material per atom type, unlike types
+    mixed by the style's own rule."""
+    if style == "aggjkr":
+        lines = ["pair_style aggjkr"] + [
+            f"pair_coeff {t} {t} {' '.join(map(str, m))}" for t, m in enumerate(materials, 1)]
+    else:
+        lines = ["pair_style granular"] + [
+            f"pair_coeff {t} {t} {granular_words(m)}" for t, m in enumerate(materials, 1)]
+    return "\n".join(lines) + "\n"
+
+
+def read_dump_steps(path):
+    """{step: rows sorted by id} of a multi-snapshot dump custom file."""
+    steps = {}
+    with open(path) as f:
+        lines = f.read().splitlines()
+    k = 0
+    while k < len(lines):
+        assert lines[k] == "ITEM: TIMESTEP"
+        step = int(lines[k + 1])
+        n = int(lines[k + 3])
+        start = k + 9
+        a = np.loadtxt(lines[start:start + n], ndmin=2)
+        steps[step] = a[np.argsort(a[:, 0])]
+        k = start + n
+    return steps
+
+
+def read_local(path):
+    """The last snapshot of a dump local file (index, value)."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    last = max(i for i, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP"))
+    n = int(lines[last + 3])
+    return np.loadtxt(lines[last + 9:last + 9 + n], ndmin=2).reshape(n, -1)
+
+
+def run_deck(deck, workdir, np_ranks=1):
+    os.makedirs(workdir, exist_ok=True)
+    rc, out = run_lmp(deck, str(workdir), np_ranks)
+    assert rc == 0, out[-3000:]
+    return out
+
+
+def test_sub_models_are_registered():
+    """Where the framework exists the sub-models must be there (a missing
+    registration fails here rather than skipping the comparisons)."""
+    lmp = new_lammps()
+    lmp.commands_string(f"""
+        units si
+        atom_style sphere
+        region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
+        create_box 1 box
+        create_atoms 1 single 0 0 0
+        create_atoms 1 single 1.98e-7 0 0
+        set group all diameter 2e-7
+        set group all density 1000
+        comm_modify vel yes
+        neighbor 2e-8 bin
+        {pair_lines("granular")}
+        run 0
+        """)
+    f = lmp.numpy.extract_atom("f")
+    assert f[0][0] < 0 < f[1][0]      # 2 nm of overlap (2 delta0): repulsive
+    lmp.close()
+
+
+# ---------------------------------------------------------------- two grains
+
+TWO_GRAINS = """
+units si
+atom_style sphere
+atom_modify map array
+boundary p p p
+newton {newton}
+region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single {x2:.17g} 0 0
+set group all diameter 2e-7
+set group all density 1000
+comm_modify vel yes
+timestep 1e-11
+neighbor 2e-8 bin
+neigh_modify delay 0 every 1 check yes
+{pair}
+group g1 id 1
+group g2 id 2
+"""
+
+
+def two_grain_cycle(workdir, style, newton="on"):
+    """Grain 1 held, grain 2 driven along x so that the compression is
+    delta(t) = delta0 (0.5 + 1.8 cos(w t)): from 2.3 delta0 out past
+    delta_c (-0.825 delta0: the contact breaks) to -1.3 delta0, back in
+    through the band where an open pair feels nothing, re-touch at 0, two
+    periods of 2000 steps. The forces of every step."""
+    d0 = ICE_PAIR.delta0
+    deck = TWO_GRAINS.format(newton=newton, x2=2 * R_GRAIN - 2.3 * d0, pair=pair_lines(style))
+    deck += f"""
+variable w equal 2*PI/2e-8
+variable t equal step*dt
+variable dx equal {1.8 * d0:.17g}*(1-cos(v_w*v_t))
+variable vx equal {1.8 * d0:.17g}*v_w*sin(v_w*v_t)
+fix hold g1 move linear 0 0 0
+fix drive g2 move variable v_dx NULL NULL v_vx NULL NULL
+dump d all custom 1 forces.dump id x vx fx fy fz
+dump_modify d format float %.17g
+run 4000
+"""
+    run_deck(deck, workdir)
+    return read_dump_steps(os.path.join(workdir, "forces.dump"))
+
+
+@pytest.mark.parametrize("newton", ["on", "off"])
+def test_two_grains_driven_cycle(tmp_path, newton):
+    a = two_grain_cycle(tmp_path / "aggjkr", "aggjkr", newton)
+    g = two_grain_cycle(tmp_path / "granular", "granular", newton)
+    assert sorted(a) == sorted(g)
+    fa = np.array([a[s][1, 3] for s in sorted(a)])    # f_x on grain 2
+    fg = np.array([g[s][1, 3] for s in sorted(g)])
+    xa = np.array([a[s][1, 1] for s in sorted(a)])
+    # the same path (positions prescribed)
+    assert np.array_equal(xa, np.array([g[s][1, 1] for s in sorted(g)]))
+    # the cycle did what it should: compression, the attractive band, a
+    # break, steps with no contact, re-touch
+    delta = (2 * R_GRAIN - xa) / ICE_PAIR.delta0
+    on = fa != 0.0
+    assert on[0] and not on.all()
+    assert (on & (delta < -0.5)).any()                 # held in the band below the pull-off
+    assert (~on & (delta > -0.8) & (delta < 0)).any()  # open in the band on the way in
+    assert np.count_nonzero(np.diff(on.astype(int)) == 1) == 2    # two re-touches
+    # the same contact state at every step, the same force to round-off
+    assert np.array_equal(on, fg != 0.0)
+    err = np.abs(fa - fg).max() / ICE_PAIR.Fc
+    print(f"two grains, driven, newton {newton}: max |dF| / Fc = {err:.2e}")
+    assert err < 1e-12
+    # Newton's third law for both, and nothing off the axis
+    for s in (a, g):
+        for step in (500, 1500, 2500):
+            assert s[step][0, 3] == -s[step][1, 3]
+            assert s[step][:, 4:6].max() == 0.0 == s[step][:, 4:6].min()
+
+
+def test_two_grains_free_collision(tmp_path):
+    """Free grains (fix nve) collide at 2 m/s, stick, oscillate and damp:
+    the same trajectories and forces step by step."""
+    res = {}
+    for style in ("aggjkr", "granular"):
+        deck = TWO_GRAINS.format(newton="on", x2=2 * R_GRAIN + 5e-10, pair=pair_lines(style))
+        deck += """
+velocity g1 set 1.0 0 0
+velocity g2 set -1.0 0 0
+fix nve all nve
+dump d all custom 5 state.dump id x vx fx
+dump_modify d format float %.17g
+run 6000
+"""
+        run_deck(deck, tmp_path / style)
+        res[style] = read_dump_steps(os.path.join(tmp_path / style, "state.dump"))
+    a, g = res["aggjkr"], res["granular"]
+    steps = sorted(a)
+    xa = np.array([a[s][1, 1] - a[s][0, 1] for s in steps])
+    xg = np.array([g[s][1, 1] - g[s][0, 1] for s in steps])
+    fa = np.array([a[s][1, 3] for s in steps])
+    fg = np.array([g[s][1, 3] for s in steps])
+    assert (xa < 2 * R_GRAIN).any() and xa[-1] < 2 * R_GRAIN + ICE_PAIR.delta0   # stuck
+    assert np.array_equal(fa != 0.0, fg != 0.0)
+    dx = np.abs(xa - xg).max() / ICE_PAIR.delta0
+    df = np.abs(fa - fg).max() / ICE_PAIR.Fc
+    print(f"two grains, free: max |d(distance)| / delta0 = {dx:.2e}, max |dF| / Fc = {df:.2e}")
+    assert dx < 1e-11 and df < 1e-11
+
+
+# ---------------------------------------------------------------- piles
+
+PILE = """
+units si
+atom_style sphere
+atom_modify map array
+boundary f f f
+newton {newton}
+fix mol all property/atom mol ghost yes
+read_data {data} fix mol NULL Molecules extra/atom/types 1
+comm_modify vel yes
+timestep 1e-11
+neighbor 2e-8 bin
+neigh_modify delay 0 every 1 check yes
+{poly}
+change_box all x scale {scale} y scale {scale} z scale {scale} remap
+{pair}
+velocity all create 3e5 4928 dist gaussian loop geom
+fix nve all nve
+compute pl all pair/local {flag}
+compute vir all pressure NULL virial
+{counts}
+thermo_style custom step c_vir[1] c_vir[2] c_vir[3] c_vir[4] c_vir[5] c_vir[6] {count_columns}
+thermo_modify format float %.17g
+thermo {steps}
+dump dl all local {steps} contacts.dump index c_pl
+dump_modify dl format float %.17g
+run {steps}
+write_dump all custom final.dump id x y z vx vy vz fx fy fz modify format float %.17g
+"""
+
+# polydisperse: radii 0.95-1.05 r by a fixed function of the ID (the same on
+# any number of ranks), every other grain of a second material
+POLY = """
+variable d atom 2e-7*(0.95+0.1*((id*0.6180339887)-floor(id*0.6180339887)))
+set group all diameter v_d
+set group all density 1000
+variable odd atom id%2
+group odd variable odd
+set group odd type 2
+"""
+
+
+@pytest.fixture(scope="module")
+def cpe10(tmp_path_factory):
+    out = str(tmp_path_factory.mktemp("cpe") / "cpe10.data")
+    subprocess.run([os.path.join(BIN, "aggjkr-build"), "cpe", "--r-agg", "10", "--seed", "5",
+                    "--out", out], check=True, capture_output=True)
+    return out
+
+
+def run_pile(workdir, data, style, poly, newton, np_ranks, steps=100):
+    materials = (ICE, OTHER) if poly else (ICE, ICE)
+    deck = PILE.format(data=data, newton=newton, poly=POLY if poly else "",
+                       scale=0.99 if poly else 0.98, pair=pair_lines(style, materials),
+                       flag="p5" if style == "aggjkr" else "p13", steps=steps,
+                       # pair aggjkr's own counts: contacts now, formed, broken
+                       counts="compute jkr all pair aggjkr" if style == "aggjkr" else "",
+                       count_columns="c_jkr[1] c_jkr[2] c_jkr[3]" if style == "aggjkr" else "")
+    out = run_deck(deck, workdir, np_ranks)
+    state = np.loadtxt(open(os.path.join(workdir, "final.dump")).read().splitlines()[9:], ndmin=2)
+    state = state[np.argsort(state[:, 0])]
+    contacts = int(np.count_nonzero(read_local(os.path.join(workdir, "contacts.dump"))[:, 1]))
+    rows = [l.split() for l in out.splitlines() if l.strip().startswith(str(steps) + " ")]
+    virial = np.array([float(w) for w in rows[-1][1:7]])
+    if style == "aggjkr":
+        now, formed, broken = (float(w) for w in rows[-1][7:10])
+        # the steps saw contacts form and break (hysteresis in use), and
+        # pair/local counts what the pair counts
+        assert formed > now and broken > 100, (now, formed, broken)
+        assert now == contacts
+    return state, contacts, virial
+
+
+@pytest.mark.parametrize("poly", [False, True], ids=["monodisperse", "polydisperse"])
+@pytest.mark.parametrize("newton,np_ranks", [("on", 1), ("off", 1), ("on", 2), ("off", 2)])
+def test_pile_forces_and_contacts(tmp_path, cpe10, poly, newton, np_ranks):
+    a, ca, va = run_pile(tmp_path / "aggjkr", cpe10, "aggjkr", poly, newton, np_ranks)
+    g, cg, vg = run_pile(tmp_path / "granular", cpe10, "granular", poly, newton, np_ranks)
+    assert np.array_equal(a[:, 0], g[:, 0])
+    assert len(a) > 200
+    fa, fg = a[:, 7:10], g[:, 7:10]
+    scale = np.abs(fa).max()
+    df = np.abs(fa - fg).max() / scale
+    dx = np.abs(a[:, 1:4] - g[:, 1:4]).max() / R_GRAIN
+    dvir = np.abs(va - vg).max() / np.abs(va).max()
+    print(f"pile ({'poly' if poly else 'mono'}disperse, newton {newton}, {np_ranks} rank(s)): "
+          f"{ca} contacts; max |dF| / max |F| = {df:.2e}, max |dx| / r = {dx:.2e}, "
+          f"virial {dvir:.2e}")
+    assert ca > len(a)         # squeezed: more contacts than grains
+    assert ca == cg
+    assert df < 1e-11
+    assert dx < 1e-13
+    assert dvir < 1e-11
+
+
+# ---------------------------------------------------------------- walls
+
+WALLS = """
+units si
+atom_style sphere
+atom_modify map array
+boundary p p f
+region box block -5e-7 5e-7 -5e-7 5e-7 0 1e-6
+create_box 1 box
+create_atoms 1 single -3e-7 0 {z1:.17g}
+create_atoms 1 single 0 -3e-7 {z2:.17g}
+create_atoms 1 single 3e-7 3e-7 {z3:.17g}
+set group all diameter 2e-7
+set group all density 1000
+comm_modify vel yes
+timestep 1e-11
+neighbor 2e-8 bin
+neigh_modify delay 0 every 1 check yes
+pair_style aggjkr
+pair_coeff 1 1 {ice}
+group g1 id 1
+group g2 id 2
+group g3 id 3
+{wall}
+variable w equal 2*PI/2e-8
+variable t equal step*dt
+variable dz equal {amp:.17g}*(1-cos(v_w*v_t))
+variable vz equal {amp:.17g}*v_w*sin(v_w*v_t)
+variable mdz equal -v_dz
+variable mvz equal -v_vz
+fix drive1 g1 move variable NULL NULL v_dz NULL NULL v_vz
+fix drive2 g2 move variable NULL NULL v_mdz NULL NULL v_mvz
+velocity g3 set 0 0 -1.5
+fix nve g3 nve
+dump d all custom 1 forces.dump id z vz fx fy fz
+dump_modify d format float %.17g
+run 4000
+"""
+
+
+def run_walls(workdir, style):
+    """Grain 1 driven at the bottom wall (z = 0) through compression, break
+    and re-touch, grain 2 likewise at the top wall (z = 9e-7), grain 3 free,
+    thrown at the bottom wall at 1.5 m/s."""
+    d0 = ICE_WALL.delta0
+    E, nu, gamma, cd = ICE
+    if style == "aggjkr":
+        wall = "fix walls all wall/aggjkr zlo 0 zhi 9e-7 squeeze none"
+    else:
+        wall = (f"fix walls all wall/gran granular {granular_words(ICE)} zplane 0 9e-7")
+    deck = WALLS.format(z1=R_GRAIN - 2.3 * d0, z2=9e-7 - R_GRAIN + 2.3 * d0,
+                        z3=R_GRAIN + 2e-9, ice=f"{E} {nu} {gamma} {cd}", wall=wall,
+                        amp=1.8 * d0)
+    run_deck(deck, workdir)
+    return read_dump_steps(os.path.join(workdir, "forces.dump"))
+
+
+def test_flat_walls(tmp_path):
+    a = run_walls(tmp_path / "aggjkr", "aggjkr")
+    g = run_walls(tmp_path / "granular", "granular")
+    steps = sorted(a)
+    assert steps == sorted(g)
+    fa = np.array([a[s][:, 3:6] for s in steps])    # step, grain, xyz
+    fg = np.array([g[s][:, 3:6] for s in steps])
+    za = np.array([a[s][:, 1] for s in steps])
+    zg = np.array([g[s][:, 1] for s in steps])
+    # the driven grains: both contacts broke and formed again; the thrown one stuck
+    for k in (0, 1):
+        on = fa[:, k, 2] != 0.0
+        assert on[0] and np.count_nonzero(np.diff(on.astype(int)) == 1) == 2
+    assert fa[-1, 2, 2] != 0.0 and za[-1, 2] < R_GRAIN + ICE_WALL.delta0
+    assert np.array_equal(fa != 0.0, fg != 0.0)
+    assert np.array_equal(za[:, :2], zg[:, :2])
+    df = np.abs(fa - fg).max() / ICE_WALL.Fc
+    dz = np.abs(za - zg).max() / ICE_WALL.delta0
+    print(f"walls: max |dF| / Fc = {df:.2e}, free grain max |dz| / delta0 = {dz:.2e}")
+    assert df < 1e-11 and dz < 1e-11
+
+
+# ---------------------------------------------------------------- bad input
+
+BAD = """
+units si
+atom_style sphere
+region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
+create_box 1 box
+create_atoms 1 single 0 0 0
+set group all diameter 2e-7
+set group all density 1000
+comm_modify vel yes
+neighbor 2e-8 bin
+pair_style granular
+pair_coeff * * {coeff}
+"""
+
+
+@pytest.mark.parametrize("coeff,needle", [
+    ("aggjkr -7e9 0.25 0.1 damping aggjkr 0.7 tangential linear_nohistory 0 0",
+     "Young's modulus E = -7e+09"),
+    ("aggjkr 7e9 0.6 0.1 damping aggjkr 0.7 tangential linear_nohistory 0 0",
+     "Poisson ratio nu = 0.6"),
+    ("aggjkr 7e9 -1 0.1 damping aggjkr 0.7 tangential linear_nohistory 0 0",
+     "Poisson ratio nu = -1"),
+    ("aggjkr 7e9 0.25 0 damping aggjkr 0.7 tangential linear_nohistory 0 0",
+     "surface energy gamma = 0"),
+    ("aggjkr 7e9 0.25 0.1 damping aggjkr -0.7 tangential linear_nohistory 0 0",
+     "damping coefficient C_D = -0.7"),
+    ("aggjkr 7e9 0.25 0.1 tangential linear_nohistory 0 0", "needs 'damping aggjkr C_D'"),
+    ("aggjkr 7e9 0.25 0.1 damping velocity tangential linear_nohistory 0 0",
+     "needs 'damping aggjkr C_D'"),
+    ("hertz/material 7e9 0.5 0.25 damping aggjkr 0.7 tangential linear_nohistory 0 0",
+     "needs the normal model aggjkr"),
+])
+def test_bad_coefficients(coeff, needle):
+    lmp = new_lammps()
+    with pytest.raises(Exception) as err:
+        lmp.commands_string(BAD.format(coeff=coeff))
+    assert needle in str(err.value), str(err.value)
+    assert "aggjkr" in str(err.value)
+    lmp.close()
