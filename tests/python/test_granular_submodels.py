@@ -8,6 +8,7 @@ polydisperse with two materials, i.e. mixing) with newton on and off on 1
 and 2 ranks, and grains at flat walls. Only where LAMMPS has the sub-model
 framework (2Aug2023 or newer)."""
 import os
+import re
 import subprocess
 
 import numpy as np
@@ -270,20 +271,23 @@ def run_pile(workdir, data, style, poly, newton, np_ranks, steps=100):
     contacts = int(np.count_nonzero(read_local(os.path.join(workdir, "contacts.dump"))[:, 1]))
     rows = [l.split() for l in out.splitlines() if l.strip().startswith(str(steps) + " ")]
     virial = np.array([float(w) for w in rows[-1][1:7]])
+    cutoff = float(re.search(r"master list distance cutoff = (\S+)", out).group(1))
     if style == "aggjkr":
         now, formed, broken = (float(w) for w in rows[-1][7:10])
         # the steps saw contacts form and break (hysteresis in use), and
         # pair/local counts what the pair counts
         assert formed > now and broken > 100, (now, formed, broken)
         assert now == contacts
-    return state, contacts, virial
+    return state, contacts, virial, cutoff
 
 
 @pytest.mark.parametrize("poly", [False, True], ids=["monodisperse", "polydisperse"])
 @pytest.mark.parametrize("newton,np_ranks", [("on", 1), ("off", 1), ("on", 2), ("off", 2)])
 def test_pile_forces_and_contacts(tmp_path, cpe10, poly, newton, np_ranks):
-    a, ca, va = run_pile(tmp_path / "aggjkr", cpe10, "aggjkr", poly, newton, np_ranks)
-    g, cg, vg = run_pile(tmp_path / "granular", cpe10, "granular", poly, newton, np_ranks)
+    a, ca, va, cuta = run_pile(tmp_path / "aggjkr", cpe10, "aggjkr", poly, newton, np_ranks)
+    g, cg, vg, cutg = run_pile(tmp_path / "granular", cpe10, "granular", poly, newton, np_ranks)
+    # the neighbour cutoff: the largest grains' sum of radii + |delta_c| + skin
+    assert cutg == pytest.approx(cuta, rel=1e-7)    # as LAMMPS prints it, 8 digits
     assert np.array_equal(a[:, 0], g[:, 0])
     assert len(a) > 200
     fa, fg = a[:, 7:10], g[:, 7:10]
