@@ -135,7 +135,9 @@ def test_make_route(lammps_copy):
     assert '#include "pair_aggjkr.h"' in open(os.path.join(src, "style_pair.h")).read()
     std = "-std=c++17" if int(os.environ.get("AGGJKR_LAMMPS_DATE", "20250204")) > 20220000 \
         else "-std=c++11"
-    for f in ("pair_aggjkr.cpp", "fix_aggjkr_stats.cpp"):
+    # gran_sub_mod_aggjkr.cpp without GRANULAR installed (no gran_sub_mod.h
+    # in src/; 29Sep2021 has none at all): it must compile, to nothing
+    for f in ("pair_aggjkr.cpp", "fix_aggjkr_stats.cpp", "gran_sub_mod_aggjkr.cpp"):
         res = subprocess.run(["mpicxx", std, "-O0", "-c", "-I.", "-DLAMMPS_SMALLBIG", f, "-o",
                               "/dev/null"], cwd=src, capture_output=True, text=True)
         assert res.returncode == 0, res.stderr
