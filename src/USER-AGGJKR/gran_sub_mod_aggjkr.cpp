@@ -128,15 +128,18 @@ bool GranSubModNormalAggJKR::touch()
 
 /* ----------------------------------------------------------------------
    how far beyond touch a contact lasts (-delta_c), for the neighbour
-   cutoff; called outside a contact's evaluation
+   cutoff of pair granular and the surface search of fix wall/gran/region;
+   called outside a contact's evaluation. A radius of 0 is a flat wall
+   (fix wall/gran/region asks with radj = 0), R* = the other radius, as
+   GranularModel::check_contact() takes it.
 ------------------------------------------------------------------------- */
 
 double GranSubModNormalAggJKR::pulloff_distance(double radi, double radj)
 {
-  if (radi <= 0.0 || radj <= 0.0) return 0.0;
-  const AggJKR::Contact cc =
-      AggJKR::make_contact(AggJKR::reduced_radius(radi, radj), estar, gamma, 0.0);
-  return -cc.delta_c;
+  if (radi < 0.0 || radj < 0.0 || (radi == 0.0 && radj == 0.0)) return 0.0;
+  const double reff = (radi == 0.0 || radj == 0.0) ? radi + radj
+                                                   : AggJKR::reduced_radius(radi, radj);
+  return -AggJKR::make_contact(reff, estar, gamma, 0.0).delta_c;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -353,8 +353,13 @@ def run_walls(workdir, style):
     E, nu, gamma, cd = ICE
     if style == "aggjkr":
         wall = "fix walls all wall/aggjkr zlo 0 zhi 9e-7 squeeze none"
+    elif style == "granular":
+        wall = f"fix walls all wall/gran granular {granular_words(ICE)} zplane 0 9e-7"
     else:
-        wall = (f"fix walls all wall/gran granular {granular_words(ICE)} zplane 0 9e-7")
+        # the two z faces of a block far wider than the box: flat walls
+        # found by the region's surface search, which must reach delta_c
+        wall = ("region walls block -1e-5 1e-5 -1e-5 1e-5 0 9e-7 side in units box\n"
+                f"fix walls all wall/gran/region granular {granular_words(ICE)} region walls")
     deck = WALLS.format(z1=R_GRAIN - 2.3 * d0, z2=9e-7 - R_GRAIN + 2.3 * d0,
                         z3=R_GRAIN + 2e-9, ice=f"{E} {nu} {gamma} {cd}", wall=wall,
                         amp=1.8 * d0)
@@ -362,9 +367,12 @@ def run_walls(workdir, style):
     return read_dump_steps(os.path.join(workdir, "forces.dump"))
 
 
-def test_flat_walls(tmp_path):
+@pytest.mark.parametrize("style", ["granular", "region"])
+def test_flat_walls(tmp_path, style):
+    """fix wall/gran zplane, and fix wall/gran/region on a block's faces,
+    against fix wall/aggjkr."""
     a = run_walls(tmp_path / "aggjkr", "aggjkr")
-    g = run_walls(tmp_path / "granular", "granular")
+    g = run_walls(tmp_path / style, style)
     steps = sorted(a)
     assert steps == sorted(g)
     fa = np.array([a[s][:, 3:6] for s in steps])    # step, grain, xyz
@@ -380,7 +388,7 @@ def test_flat_walls(tmp_path):
     assert np.array_equal(za[:, :2], zg[:, :2])
     df = np.abs(fa - fg).max() / ICE_WALL.Fc
     dz = np.abs(za - zg).max() / ICE_WALL.delta0
-    print(f"walls: max |dF| / Fc = {df:.2e}, free grain max |dz| / delta0 = {dz:.2e}")
+    print(f"walls ({style}): max |dF| / Fc = {df:.2e}, free grain max |dz| / delta0 = {dz:.2e}")
     assert df < 1e-11 and dz < 1e-11
 
 
