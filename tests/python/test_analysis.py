@@ -200,6 +200,49 @@ def test_read_csv_errors(tmp_path):
         readers.read_csv(str(good), required=("Z_agg",))
 
 
+def _gzipped(path):
+    import gzip
+    out = str(path) + ".gz"
+    with open(path, "rb") as f, gzip.open(out, "wb") as g:
+        g.write(f.read())
+    return out
+
+
+def _same(a, b):
+    assert list(a) == list(b)
+    for k in a:
+        np.testing.assert_array_equal(a[k], b[k])
+
+
+def test_readers_take_gzip(tmp_path):
+    """Every reader gives the same values from a file and from its .gz (the
+    large files of examples/*/results are committed compressed)."""
+    log = tmp_path / "log.lammps"
+    log.write_text("LAMMPS (4 Feb 2025)\nStep Temp PotEng\n0 1.5 -2e-18\n10 1.25 -3e-18\n"
+                   "Loop time of 0.01\nStep Temp PotEng\n10 1.25 -3e-18\n20 1 -4e-18\n"
+                   "Loop time of 0.01\n")
+    plain, packed = readers.read_log(str(log)), readers.read_log(_gzipped(log))
+    assert len(plain) == len(packed) == 2
+    for a, b in zip(plain, packed):
+        _same(a, b)
+    csv = tmp_path / "r16-s1.csv"
+    csv.write_text("time,delta_wall,F_top\n0,0,0\n1e-9,2e-10,3.5e-9\n# a comment\n2e-9,4e-10,7e-9\n")
+    _same(readers.read_csv(str(csv)), readers.read_csv(_gzipped(csv), required=("F_top",)))
+    ave = tmp_path / "compression.txt"
+    ave.write_text("# Time-averaged data for fix out\n# TimeStep v_phi v_P\n0 0.08 1.5\n"
+                   "2000 0.0801 -3.25e2\n")
+    _same(readers.read_ave_time(str(ave)), readers.read_ave_time(_gzipped(ave)))
+    vec = tmp_path / "section.txt"
+    vec.write_text("# Time-averaged data for fix out\n# TimeStep Number-of-rows\n"
+                   "# Row c_sect[1] c_sect[2]\n0 2\n1 0.5 0.25\n2 1.5 0.75\n"
+                   "100 2\n1 0.5 0.5\n2 1.5 1e-3\n")
+    plain, packed = readers.read_ave_time_vector(str(vec)), readers.read_ave_time_vector(
+        _gzipped(vec))
+    assert [s for s, _ in plain] == [s for s, _ in packed] == [0, 100]
+    for (_, a), (_, b) in zip(plain, packed):
+        _same(a, b)
+
+
 # ---------------------------------------------------------------- plots and CLI
 
 def test_plots_show_their_data(tmp_path):

@@ -1,6 +1,9 @@
 # SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
 """Readers for what the decks write: LAMMPS log thermo blocks, fix print CSV
-files, fix ave/time files."""
+files, fix ave/time files. Each takes the file gzip-compressed as well (a
+name ending in .gz), as examples/*/results commit the large ones."""
+import gzip
+
 import numpy as np
 
 
@@ -8,9 +11,14 @@ class FormatError(ValueError):
     """A file that is not what the reader expects."""
 
 
+def open_text(path):
+    """The file as text, gunzipped on the fly where its name ends in .gz."""
+    return gzip.open(path, "rt") if str(path).endswith(".gz") else open(path)
+
+
 def read_log(path):
     """All thermo blocks of a LAMMPS log: a list of dicts column -> array."""
-    with open(path) as f:
+    with open_text(path) as f:
         lines = f.read().splitlines()
     blocks, i = [], 0
     while i < len(lines):
@@ -40,7 +48,7 @@ def read_log(path):
 
 def read_csv(path, required=()):
     """A comma-separated file with a header line (fix print ... title): dict of arrays."""
-    with open(path) as f:
+    with open_text(path) as f:
         header = f.readline().strip()
         if not header or "," not in header:
             raise FormatError(f"{path}: no comma-separated header line")
@@ -65,7 +73,7 @@ def read_csv(path, required=()):
 
 def read_ave_time(path):
     """A fix ave/time file of global scalars/vectors (mode scalar): dict of arrays."""
-    with open(path) as f:
+    with open_text(path) as f:
         lines = f.read().splitlines()
     comments = [l for l in lines if l.startswith("#")]
     if len(comments) < 2:
@@ -81,7 +89,7 @@ def read_ave_time(path):
 def read_ave_time_vector(path):
     """A fix ave/time file in mode vector (e.g. c_cont[*], c_sect[*]): a list of
     (timestep, dict column -> array over rows), one entry per output."""
-    with open(path) as f:
+    with open_text(path) as f:
         lines = f.read().splitlines()
     comments = [l for l in lines if l.startswith("#")]
     if len(comments) < 3 or "Number-of-rows" not in comments[1]:
