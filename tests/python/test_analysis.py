@@ -243,6 +243,22 @@ def test_readers_take_gzip(tmp_path):
         _same(a, b)
 
 
+def test_committed_csv_gz_reads_as_its_plain_text(tmp_path):
+    """A committed single-aggregate force.csv.gz and the same file gunzipped
+    read to the same values, and the run's fit is the same from either."""
+    import gzip
+    from conftest import ROOT
+    from aggjkr.reports import single_aggregate
+    packed = os.path.join(ROOT, "examples", "single-aggregate", "results", "tau1e-4",
+                          "r32-s1.csv.gz")
+    plain = tmp_path / "r32-s1.csv"
+    with gzip.open(packed, "rb") as g:
+        plain.write_bytes(g.read())
+    _same(readers.read_csv(packed), readers.read_csv(str(plain)))
+    a, b = single_aggregate.summarize(packed), single_aggregate.summarize(str(plain))
+    assert (a.k, a.F_max, a.Z_end) == (b.k, b.F_max, b.Z_end)
+
+
 # ---------------------------------------------------------------- plots and CLI
 
 def test_plots_show_their_data(tmp_path):

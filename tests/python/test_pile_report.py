@@ -316,7 +316,7 @@ def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path, r_agg_r, see
         # (no systematic difference: measured 0.4% and 0.002% at 12 r, 0.08% at 16 r)
         assert abs(np.mean((c["P_top"] - c["P_bottom"])[stage2])) < 0.02 * np.mean(mean[stage2])
     single = sorted(os.path.join(ROOT, "examples", "single-aggregate", "results", "tau1e-4",
-                                 f"r{r_agg_r}-s{k}.csv") for k in range(1, 6))
+                                 f"r{r_agg_r}-s{k}.csv.gz") for k in range(1, 6))
     drawn = pile_report.report(dirs[0], r_agg_r, str(tmp_path / "figs"), seeds=dirs[1:],
                                single=single)
     assert set(pile_report.FIGURES) | {"model_stages", "energy", "aggregate_force",

@@ -65,7 +65,7 @@ def test_cpe_coordination(cpe32):
     assert abs(z[interior].mean() - expected) < 0.3
     assert z.mean() < z[interior].mean()       # surface grains have fewer
     # a change detector, not a physical value: the all-grain mean this
-    # builder gives at 32 r (8.42, results/tau1e-4/r32-s*.csv start there);
+    # builder gives at 32 r (8.42, results/tau1e-4/r32-s*.csv.gz start there);
     # the paper quotes only "about 8" at 64 r
     assert abs(z.mean() - 8.4) < 0.2
     # the tool's own summary agrees with this independent count
