@@ -138,6 +138,14 @@ Options parse(int argc, char **argv)
   // the pair's rules: a material pair aggjkr would refuse is refused here
   const std::string problem = AggJKR::material_problem(o.material);
   if (!problem.empty()) throw Failure("material: " + problem);
+  // and the contact of two grains of this size: the law's range
+  // (aggjkr_material.h), as the pair checks it at its first run
+  const double rstar = AggJKR::reduced_radius(o.radius, o.radius);
+  const std::string range = AggJKR::contact_problem(
+      AggJKR::make_contact(rstar, AggJKR::mix(o.material, o.material).estar, o.material.gamma,
+                           0.0),
+      rstar, 2.0 * o.radius, 0.0);
+  if (!range.empty()) throw Failure("material and --radius: " + range);
   if (o.mode != "rbd" && !(o.phi_agg > 0 && o.phi_agg <= FCC_MAX_PHI))
     throw Failure("--phi-agg must lie in (0, 0.7405], the close-packing limit");
   if (o.mode != "cpe" && !(o.box > 4))

@@ -102,7 +102,9 @@ inline std::string parse_material_line(const std::string &line, std::string &nam
   int n = 0;
   std::string word;
   while (in >> word) {
-    if (n == MATERIAL_VALUES) return "material '" + name + "' has more than 6 columns";
+    if (n == MATERIAL_VALUES)
+      return "material '" + name + "' has more than 6 columns (name E nu gamma C_D xi_r_crit): '" +
+          line + "'";
     std::size_t used = 0;
     try {
       v[n] = std::stod(word, &used);

@@ -47,10 +47,10 @@ ComputeAggContact::ComputeAggContact(LAMMPS *lmp, int narg, char **arg) :
     if (iarg + 1 >= narg) error->all(FLERR, "Compute agg/contact: {} needs a value", arg[iarg]);
     if (strcmp(arg[iarg], "bins") == 0) {
       nbins = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (nbins < 1) error->all(FLERR, "Compute agg/contact: bins must be >= 1");
+      if (nbins < 1) error->all(FLERR, "Compute agg/contact: bins = {} must be >= 1", nbins);
     } else if (strcmp(arg[iarg], "dmax") == 0) {
       dmax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (dmax <= 0.0) error->all(FLERR, "Compute agg/contact: dmax must be > 0");
+      if (!(dmax > 0.0)) error->all(FLERR, "Compute agg/contact: dmax = {} must be > 0", dmax);
     } else if (strcmp(arg[iarg], "forces") == 0) {
       forces = AggJKRCompat::yes_no(error, "Compute agg/contact forces", iarg, narg, arg, usage);
     } else

@@ -3,6 +3,7 @@
    USER-AGGJKR package for LAMMPS
 ------------------------------------------------------------------------- */
 
+#include "aggjkr_args.h"
 #include "compute_agg_section.h"
 
 #include "atom.h"
@@ -21,8 +22,8 @@ ComputeAggSection::ComputeAggSection(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), wall(nullptr), local(nullptr)
 {
   if (narg != 5)
-    error->all(FLERR, "Illegal compute agg/section command: use 'compute ID group agg/section "
-               "WALL_FIX_ID N'");
+    error->all(FLERR, "Illegal compute agg/section command: got '{}'; use 'compute ID group "
+               "agg/section WALL_FIX_ID N'", AggJKR::args_text(narg, arg, 3));
   wall_id = arg[3];
   nbins = utils::inumeric(FLERR, arg[4], false, lmp);
   if (nbins < 1) error->all(FLERR, "Compute agg/section needs N >= 1 heights, got {}", nbins);

@@ -3,6 +3,7 @@
    USER-AGGJKR package for LAMMPS
 ------------------------------------------------------------------------- */
 
+#include "aggjkr_args.h"
 #include "compute_agg_velocity.h"
 
 #include "aggjkr_aggregates.h"
@@ -43,8 +44,8 @@ ComputeAggVelocity::ComputeAggVelocity(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), centres(nullptr), wall(nullptr), maxrows(0)
 {
   if (narg != 6)
-    error->all(FLERR, "Illegal compute agg/velocity command: use 'compute ID group agg/velocity "
-               "CHUNK_ID WALL_FIX_ID R_AGG'");
+    error->all(FLERR, "Illegal compute agg/velocity command: got '{}'; use 'compute ID group "
+               "agg/velocity CHUNK_ID WALL_FIX_ID R_AGG'", AggJKR::args_text(narg, arg, 3));
   centres = new AggregateCentres(lmp, arg[3], "agg/velocity");
   wall_id = arg[4];
   r_agg = utils::numeric(FLERR, arg[5], false, lmp);

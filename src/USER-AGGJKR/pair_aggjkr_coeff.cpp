@@ -8,6 +8,7 @@
    aggjkr_material.h; the force loop is pair_aggjkr.cpp.
 ------------------------------------------------------------------------- */
 
+#include "aggjkr_args.h"
 #include "pair_aggjkr.h"
 
 #include "aggjkr_jkr_law.h"
@@ -131,8 +132,8 @@ void PairAggJKR::coeff(int narg, char **arg)
     if (narg != 3 + ntypes)
       error->all(FLERR,
                  "pair_coeff * * FILE needs one material name per atom type: expected {} "
-                 "names, got {}",
-                 ntypes, narg - 3);
+                 "names after '{}', got {}: '{}'",
+                 ntypes, arg[2], narg - 3, AggJKR::args_text(narg, arg, 3));
     if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
       error->all(FLERR, "pair_coeff with a material file must use '* *', not '{} {}'", arg[0],
                  arg[1]);
@@ -165,9 +166,9 @@ void PairAggJKR::coeff(int narg, char **arg)
   }
 
   error->all(FLERR,
-             "Incorrect args for pair coefficients: use 'pair_coeff I J E nu gamma C_D "
+             "Incorrect args for pair coefficients '{}': use 'pair_coeff I J E nu gamma C_D "
              "[xi_r_crit]' or 'pair_coeff * * FILE material1 ... materialN' (one name per atom "
-             "type)");
+             "type)", AggJKR::args_text(narg, arg));
 }
 
 /* ---------------------------------------------------------------------- */

@@ -66,6 +66,13 @@ COMPUTES = {
     "agg/section": ["compute", "c", "all", "agg/section", "walls", "10"],
 }
 MATERIAL_LINE = ["ice", "7e9", "0.25", "0.1", "0.7168", "8e-10"]
+# what an error calls each material value (E nu gamma C_D xi_r_crit), by
+# the value's index in PAIR_COEFF_NUM, MATERIAL_LINE and WALL
+MATERIAL_WORDS = [("young", "e =", " e is"), ("poisson", "nu"), ("gamma", "surface energy"),
+                  ("damping", "c_d"), ("xi_r_crit", "rolling")]
+PAIR_COEFF_NAMES = {3 + i: w for i, w in enumerate(MATERIAL_WORDS)}
+MATERIAL_NAMES = {1 + i: w for i, w in enumerate(MATERIAL_WORDS)}
+WALL_NAMES = {12 + i: w for i, w in enumerate(MATERIAL_WORDS)}
 BUILDER = {
     "cpe": ["cpe", "--r-agg", "8", "--radius", "1e-7", "--phi-agg", "0.5", "--seed", "3"],
     "rbd": ["rbd", "--n-spheres", "5", "--r-agg", "8", "--box", "6", "--seed", "3"],
@@ -75,7 +82,7 @@ BUILDER = {
 }
 
 
-def mutate(tokens, rng, first):
+def mutate(tokens, rng, first, names=None):
     """One argument of tokens[first:] replaced by a bad value, dropped, or
     followed by an extra token; returns (tokens, the token it names)."""
     t = list(tokens)
@@ -84,16 +91,35 @@ def mutate(tokens, rng, first):
         return t, [t[-1], t[first - 1]]
     k = rng.randrange(first, len(t))
     how = rng.random()
-    named = t[k - 1] if k > first and not re.match(r"^[-0-9.*]", t[k - 1]) else t[k]
+    # the keyword before a value names it (numbers and '*' name nothing)
+    named = t[k - 1] if k > first and not re.match(r"^([-+]?\.?\d|\*$)", t[k - 1]) else t[k]
+    # a positional value is named by its parameter (names[k]: words an
+    # error may use for it)
+    words = list(names.get(k, ())) if names else []
+    if named.startswith("--"):    # aggjkr-build's messages may say 'gamma' for '--gamma'
+        words.append(named.lstrip("-"))
     if how < 0.7:
         bad = rng.choice(BAD)
         t[k] = bad
-        return t, [named, bad, tokens[k]]
+        return t, [named, bad, tokens[k]] + spelled(bad) + words
     if how < 0.85:
         del t[k]
-        return t, [named, tokens[k]]
+        # the parser then reads the next token in its place, or misses one
+        after = t[k:k + 2]
+        later = [w for j in names if j >= k for w in names[j]] if names else []
+        return t, [named, tokens[k]] + after + words + later
     t.insert(k + 1, rng.choice(BAD + ["extra"]))
-    return t, [named, tokens[k], t[k + 1]]
+    # a value too many: the parser may stumble on the one it displaced
+    return t, [named, tokens[k], t[k + 1]] + t[k + 2:k + 3] + spelled(t[k + 1])
+
+
+def spelled(value):
+    """How a message may print a bad number: 1e300 as 1e+300."""
+    try:
+        v = float(value)
+    except ValueError:
+        return []
+    return [f"{v:g}", f"{v}"]
 
 
 def deck_for(kind, rng, potentials, work):
@@ -106,25 +132,25 @@ def deck_for(kind, rng, potentials, work):
     thermo = ["pe", "ke"]
     needs = []
     if kind == "pair_style":
-        t, needs = mutate(style, rng, 1)
+        t, needs = mutate(style, rng, 2)    # not the style's name: LAMMPS looks that up
         pair[0] = " ".join(t)
     elif kind == "pair_coeff":
-        t, needs = mutate(PAIR_COEFF_NUM, rng, 3)
+        t, needs = mutate(PAIR_COEFF_NUM, rng, 3, PAIR_COEFF_NAMES)
         pair[1] = " ".join(t)
     elif kind == "material file":
-        line, needs = mutate(MATERIAL_LINE, rng, 1)
+        line, needs = mutate(MATERIAL_LINE, rng, 1, MATERIAL_NAMES)
         path = os.path.join(work, "bad.aggjkr")
         with open(path, "w") as f:
             f.write("# UNITS: si\n" + " ".join(line) + "\n")
         pair[1] = f"pair_coeff * * {path} ice ice"
     elif kind == "fix wall/aggjkr":
-        t, needs = mutate(WALL, rng, 4)
+        t, needs = mutate(WALL, rng, 4, WALL_NAMES)
         wall = " ".join(t)
     elif kind.startswith("compute "):
         name = kind.split()[1]
         t, needs = mutate(COMPUTES[name], rng, 4)
         computes.append(" ".join(t))
-        thermo.append("c_c[1]" if name != "agg/coordination" else "c_c[1]")
+        thermo.append("c_c[1][1]" if name == "agg/section" else "c_c[1]")    # its array
     text = GRAINS + "\n".join(pair) + "\n" + wall + "\nfix nve all nve\n"
     if kind.startswith("compute "):
         text += "\n".join(computes) + "\n"
@@ -146,11 +172,13 @@ def data_deck(rng, potentials, work):
         rows[k][2] = rng.choice(["0", "-2e-7", "nan", "inf", "1e300", "1"])
         needs = ["diameter", "radius", str(rows[k][2])]
     elif what == "position":
-        rows[k][4 + rng.randrange(3)] = rng.choice(["nan", "inf", "-inf", "1e300"])
-        needs = ["coord", "position", "outside", "box"]
+        bad = rng.choice(["nan", "inf", "-inf", "1e300"])
+        rows[k][4 + rng.randrange(3)] = bad
+        needs = ["coord", "position", "outside", "box", f"'{bad}'"]
     else:
-        rows[k][3] = rng.choice(["0", "-1000", "nan", "inf"])
-        needs = ["density", "mass"]
+        bad = rng.choice(["0", "-1000", "nan", "inf"])
+        rows[k][3] = bad
+        needs = ["density", "mass", f"'{bad}'"]
     path = os.path.join(work, "grains.data")
     with open(path, "w") as f:
         f.write("grains\n\n3 atoms\n1 atom types\n\n-5e-7 5e-7 xlo xhi\n-5e-7 5e-7 ylo yhi\n"
@@ -206,13 +234,16 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--timeout", type=float, default=30.0)
     ap.add_argument("--keep", help="folder for the decks that failed")
+    ap.add_argument("--unnamed", type=int, default=0,
+                    help="print the mutation and the error line of this many decks whose error "
+                         "names neither the mutated keyword nor the value")
     a = ap.parse_args()
     a.lmp, a.builder, a.potentials = (os.path.abspath(p) for p in (a.lmp, a.builder, a.potentials))
     rng = random.Random(a.seed)
     kinds = (["pair_style", "pair_coeff", "material file", "fix wall/aggjkr", "data file",
               "aggjkr-build"] + [f"compute {c}" for c in COMPUTES])
     counts = collections.defaultdict(collections.Counter)
-    failures = []
+    failures, unnamed = [], []
     with tempfile.TemporaryDirectory() as work:
         for n in range(a.n):
             kind = kinds[n % len(kinds)]
@@ -238,6 +269,9 @@ def main():
                 if path in text and os.path.exists(path):
                     text += f"\n# {name}:\n# " + open(path).read().replace("\n", "\n# ")
             counts[kind][outcome] += 1
+            if outcome == "error" and len(unnamed) < a.unnamed:
+                last = [l for l in out.splitlines() if l.startswith("ERROR") or "error:" in l][-1]
+                unnamed.append(f"{kind}: mutated {needs}: {last[:200]}")
             if outcome in ("crash", "hang", "nan", "silent"):
                 failures.append((kind, outcome, text, out[-1500:]))
     outcomes = ["ran", "error-named", "error", "crash", "hang", "nan", "silent", "core-hang"]
@@ -248,6 +282,8 @@ def main():
         total.update(counts[kind])
         print(f"| {kind} | " + " | ".join(str(counts[kind][o]) for o in outcomes) + " |")
     print("| all | " + " | ".join(str(total[o]) for o in outcomes) + " |")
+    for line in unnamed:
+        print(line)
     for kind, outcome, text, out in failures[:10]:
         print(f"\n--- {outcome} in {kind}:\n{text}\n--- output:\n{out}")
     if a.keep and failures:

@@ -290,6 +290,30 @@ def test_plots_show_their_data(tmp_path):
         plots.force_displacement(str(tmp_path / "x.png"), [], [])
 
 
+def test_plateau_first_fit_recovers_a_ringing_law_and_holds_still():
+    """A 16 r law (k = 2.5 N/m, F_max = 1.25 uN) with ringing of its own
+    size on the rising branch and noise on the plateau, as at tau = 1e-5 s:
+    the plateau-first fit finds k and F_max within 2 of its errors; two
+    curves that differ only in the plateau's noise (what round-off does to
+    a run after its first part) give k within 3%, where the joint fit may
+    hop; a curve that rises to its end has no plateau."""
+    R = 16 * r
+    d = np.linspace(0, 1.5e-6, 600)
+    law = model.aggregate_force(d, R)
+    ring = np.where((d > 0.18e-6) & (d < 0.5e-6), 1.0e-6 * np.sin(d / 0.02e-6), 0.0)
+    ks = []
+    for seed in (1, 2):
+        rng = np.random.default_rng(seed)
+        noise = np.where(d > 0.6e-6, 0.3e-6 * rng.standard_normal(d.size), 0.0)
+        res = fit.fit_plateau_first(d, law + ring + noise, R)
+        assert abs(res.values["k_agg"] - 2.5) < 2 * res.errors["k_agg"]
+        assert abs(res.values["F_max"] - 1.25e-6) < 2 * res.errors["F_max"]
+        assert res.errors["k_agg"] > 0.02    # the bootstrap sees the ringing
+        ks.append(res.values["k_agg"])
+    assert abs(ks[0] / ks[1] - 1) < 0.03
+    assert fit.fit_plateau_first(d, 2.5 * np.clip(d - 0.15e-6, 0, None), R) is None
+
+
 def test_cli(tmp_path):
     env = dict(os.environ)
     csv = tmp_path / "force.csv"

@@ -73,6 +73,54 @@ def fit_aggregate_force(delta_wall, force, r_agg, delta_off=None, params=None):
                {"k_agg": ek, "F_max": eF, "Y_agg": Y * ek / k})
 
 
+def fit_plateau_first(delta_wall, force, r_agg, params=None, resamples=200, seed=1):
+    """The section-4 law fitted in two steps, for curves that ring: F_max is
+    the mean force beyond 1.25 delta_crit of the paper's law at this r_agg
+    (its yield point, with a margin), then k_agg is fitted with that F_max
+    fixed. At tau = 1e-5 s a 16 r aggregate's force rings by its own size
+    before the plateau, and the joint fit of fit_aggregate_force() moves
+    between k = 2.6 and 4.6 N/m over round-off (1 or 2 ranks): its optimum
+    hops between kinks. This one moves by 1.5% there (doc/results/
+    single-aggregate.md). The 1-sigma errors come from a block bootstrap of
+    the residuals (blocks as long as their correlation, fixed seed), which
+    counts the ringing as the noise it is; curve_fit's would treat each row
+    as independent. Where the data have fewer than 10 rows beyond the
+    window's start, or rise there at over a quarter of k, there is no
+    plateau: None."""
+    p = params or model.DEFAULT
+    d_off = p.delta_off_r * p.r
+    x, y = _check(delta_wall, force, 4)
+    start = 1.25 * model.delta_crit(r_agg, p)
+
+    def two_steps(yy):
+        Fmax = yy[x >= start].mean()
+        g = lambda d, k: model.aggregate_force(d, r_agg, p, k=k, Fmax=Fmax, delta_off=d_off)
+        (k,), _ = curve_fit(g, x, yy, p0=[model.k_agg(r_agg, p)])
+        return k, Fmax, g
+
+    plateau = x >= start
+    if plateau.sum() < 10:
+        return None
+    k, Fmax, g = two_steps(y)
+    if np.polyfit(x[plateau], y[plateau], 1)[0] > 0.25 * k:
+        return None
+    residual = y - g(x, k)
+    centred = residual - residual.mean()
+    acf = np.correlate(centred, centred, "full")[len(centred) - 1:]
+    block = max(int(np.argmax(acf < np.exp(-1) * acf[0])), 1) if acf[0] > 0 else 1
+    rng = np.random.default_rng(seed)
+    n = len(y)
+    draws = []
+    for _ in range(resamples):
+        starts = rng.integers(0, n - block + 1, -(-n // block))
+        resampled = np.concatenate([residual[s:s + block] for s in starts])[:n]
+        draws.append(two_steps(g(x, k) + resampled)[:2])
+    ek, eF = np.std(draws, axis=0, ddof=1)
+    Y = model.yield_stress(k, r_agg)
+    return Fit({"k_agg": k, "F_max": Fmax, "Y_agg": Y},
+               {"k_agg": ek, "F_max": eF, "Y_agg": Y * ek / k})
+
+
 def fit_stage1(phi_str, P, r_agg, params=None):
     """P_mid and n of stage 1, fitted in log pressure."""
     p = params or model.DEFAULT

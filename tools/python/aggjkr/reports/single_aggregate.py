@@ -13,6 +13,8 @@ from ..io import readers
 from ..physics import fit, model
 from . import plots
 
+# the squeeze time scale of the paper's section-4 runs (s)
+PAPER_TAU = 1e-4
 # run names carry r_agg in grain radii and the seed: r32-s1.csv, out-r32-s1-t1e-4/force.csv
 RUN_NAME = re.compile(r"r(\d+)-s(\d+)")
 
@@ -203,17 +205,28 @@ def _fit_single(a):
     p = model.DEFAULT
     r_agg = a.r_agg * p.r
     d = readers.read_csv(a.csv, required=("delta_wall", "F_top"))
-    res = fit.fit_aggregate_force(d["delta_wall"], d["F_top"], r_agg)
+    res = fit.fit_plateau_first(d["delta_wall"], d["F_top"], r_agg)
+    if res is not None:
+        how = (f"F_max the mean beyond delta_wall = {1.25 * model.delta_crit(r_agg) * 1e6:.3g} um, "
+               "k with it fixed; errors from a block bootstrap")
+    else:
+        res = fit.fit_aggregate_force(d["delta_wall"], d["F_top"], r_agg)
+        how = "no plateau: k alone, F_max not reached" if np.isnan(res.values["F_max"]) else \
+            "joint fit of k and F_max"
     fmax = (f"F_max = {res.values['F_max']:.4g} ± {res.errors['F_max']:.2g} N"
             if np.isfinite(res.values["F_max"]) else "F_max not reached in the run")
+    tau = (model.exp_squeeze_tau(d["time"], 2 * r_agg - d["delta_wall"]) if "time" in d
+           else float("nan"))
     print(f"k_agg = {res.values['k_agg']:.4g} ± {res.errors['k_agg']:.2g} N/m, {fmax}, "
           f"Y_agg = {res.values['Y_agg']:.4g} ± {res.errors['Y_agg']:.2g} Pa "
-          f"(r_agg = {a.r_agg:g} r; paper: k = {model.k_agg(r_agg):.3g} N/m, "
-          f"F_max = {model.F_max(r_agg):.3g} N, Y = 1.0e6 Pa)")
+          f"(r_agg = {a.r_agg:g} r, tau = {tau:.1e} s from the rows; {how})")
+    print(f"the paper at its tau = {PAPER_TAU:.1e} s: k = {model.k_agg(r_agg):.3g} N/m, "
+          f"F_max = {model.F_max(r_agg):.3g} N, Y = 1.0e6 Pa")
     if a.cmd == "plot-single":
         plots.force_displacement(a.out, d["delta_wall"], d["F_top"], d.get("F_bottom"),
                                  d.get("Z_agg"), res, r_agg,
-                                 title=f"single aggregate, r_agg = {a.r_agg:g} r")
+                                 title=f"single aggregate, r_agg = {a.r_agg:g} r, "
+                                       f"tau = {tau:.1e} s")
         print(f"wrote {a.out}")
 
 
