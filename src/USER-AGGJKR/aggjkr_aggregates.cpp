@@ -11,10 +11,8 @@
 #include "domain.h"
 #include "error.h"
 #include "fix.h"
-#include "fix_neigh_history.h"
 #include "memory.h"
 #include "modify.h"
-#include "neigh_list.h"
 #include "utils.h"
 
 using namespace LAMMPS_NS;
@@ -141,14 +139,4 @@ void LAMMPS_NS::check_ghost_molecules(LAMMPS *lmp, const std::string &who)
                     "define the fix property/atom that holds 'mol' with 'ghost yes', e.g. 'fix "
                     "mol all property/atom mol ghost yes'",
                     who);
-}
-
-void LAMMPS_NS::check_contact_flags(LAMMPS *lmp, NeighList *list, FixNeighHistory *hist,
-                                    const std::string &who)
-{
-  int ready = list && hist && (list->inum == 0 || hist->firstflag);
-  int ready_all = 0;
-  MPI_Allreduce(&ready, &ready_all, 1, MPI_INT, MPI_MIN, lmp->world);
-  if (!ready_all)
-    lmp->error->all(FLERR, "{} needs a force evaluation first (run 0)", who);
 }

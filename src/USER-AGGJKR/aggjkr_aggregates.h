@@ -43,14 +43,6 @@ class AggregateCentres : protected Pointers {
    when the ghosts are current (in a compute, not in init()). */
 void check_ghost_molecules(class LAMMPS *lmp, const std::string &who);
 
-/* Stops with an error naming 'who' unless the pair's neighbor list and
-   contact flags exist, i.e. a force evaluation has run. Collective: a rank
-   that owns no grains (a pile on the lower half of a box split in z) has
-   no per-grain flags and is fine, and a rank-local error->all would leave
-   the other ranks waiting in their next collective call for ever. */
-void check_contact_flags(class LAMMPS *lmp, class NeighList *list, class FixNeighHistory *hist,
-                         const std::string &who);
-
 }    // namespace LAMMPS_NS
 
 #endif

@@ -11,10 +11,8 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
-#include "neigh_list.h"
 #include "pair_aggjkr.h"
 #include "update.h"
 #include "utils.h"
@@ -142,9 +140,7 @@ void ComputeAggContact::find_contacts()
 
 void ComputeAggContact::sum_forces()
 {
-  NeighList *list = pair->list;
-  FixNeighHistory *hist = pair->history_fix();
-  check_contact_flags(lmp, list, hist, "Compute agg/contact forces yes");
+  pair->check_contact_flags("Compute agg/contact forces yes");
   if (!pair->force_velocities_current() && !stale_warned && comm->me == 0) {
     stale_warned = true;
     error->warning(FLERR,
@@ -182,39 +178,32 @@ void ComputeAggContact::sum_forces()
   const double *c = centres->com.data();
   const int newton_pair = force->newton_pair;
   double **x = atom->x;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    if (!(atom->mask[i] & groupbit)) continue;
-    const int *jlist = list->firstneigh[i];
-    const int *touch = hist->firstflag[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      if (!touch[jj]) continue;
-      const int j = jlist[jj] & NEIGHMASK;
-      if (mol[i] == mol[j] || !(atom->mask[j] & groupbit)) continue;
-      const int ai = chunk_all[mol[i]], aj = chunk_all[mol[j]];
-      if (ai <= 0 || aj <= 0) continue;
-      // with newton off a pair with a ghost is in both owners' lists
-      const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double fpair = share * pair->contact_fpair(i, j, dx, dy, dz);
-      // force on aggregate lo from aggregate hi
-      const int lo = ai < aj ? ai : aj, hi = ai < aj ? aj : ai;
-      const double sign = (ai == lo) ? 1.0 : -1.0;
-      const double f[3] = {sign * fpair * dx, sign * fpair * dy, sign * fpair * dz};
-      // branch vector from hi's centre to lo's
-      double l[3];
-      for (int d = 0; d < 3; d++) l[d] = c[3 * (lo - 1) + d] - c[3 * (hi - 1) + d];
-      domain->minimum_image(l[0], l[1], l[2]);
-      local.back() += f[2] * l[2];
-      const long key = (long) lo * (n + 1) + hi;
-      auto it = row.find(key);
-      if (it == row.end()) {
-        outside[key] = 1.0;
-        continue;
-      }
-      for (int d = 0; d < 3; d++) local[3 * it->second + d] += f[d];
+  const int *mask = atom->mask;
+  pair->for_each_contact([&](int i, int j) {
+    if (!(mask[i] & groupbit) || !(mask[j] & groupbit) || mol[i] == mol[j]) return;
+    const int ai = chunk_all[mol[i]], aj = chunk_all[mol[j]];
+    if (ai <= 0 || aj <= 0) return;
+    // with newton off a pair with a ghost is in both owners' lists
+    const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+    const double fpair = share * pair->contact_fpair(i, j, dx, dy, dz);
+    // force on aggregate lo from aggregate hi
+    const int lo = ai < aj ? ai : aj, hi = ai < aj ? aj : ai;
+    const double sign = (ai == lo) ? 1.0 : -1.0;
+    const double f[3] = {sign * fpair * dx, sign * fpair * dy, sign * fpair * dz};
+    // branch vector from hi's centre to lo's
+    double l[3];
+    for (int d = 0; d < 3; d++) l[d] = c[3 * (lo - 1) + d] - c[3 * (hi - 1) + d];
+    domain->minimum_image(l[0], l[1], l[2]);
+    local.back() += f[2] * l[2];
+    const long key = (long) lo * (n + 1) + hi;
+    auto it = row.find(key);
+    if (it == row.end()) {
+      outside[key] = 1.0;
+      return;
     }
-  }
+    for (int d = 0; d < 3; d++) local[3 * it->second + d] += f[d];
+  });
   std::vector<double> all(local.size(), 0.0);
   MPI_Allreduce(local.data(), all.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
   for (int k = 0; k < (int) pairs.size(); k++) {

@@ -10,10 +10,8 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
-#include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
-#include "neigh_list.h"
 #include "modify.h"
 #include "pair_aggjkr.h"
 #include "update.h"
@@ -71,9 +69,7 @@ void ComputeAggCoordination::count()
   }
   for (int i = 0; i < nall; i++) z[i][0] = z[i][1] = 0.0;
 
-  NeighList *list = pair->list;
-  FixNeighHistory *hist = pair->history_fix();
-  check_contact_flags(lmp, list, hist, "Compute agg/coordination");
+  pair->check_contact_flags("Compute agg/coordination");
   if (!ghosts_checked) {
     check_ghost_molecules(lmp, "Compute agg/coordination");
     ghosts_checked = true;
@@ -81,22 +77,15 @@ void ComputeAggCoordination::count()
   const tagint *mol = atom->molecule;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    const int *touch = hist->firstflag[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      if (!touch[jj]) continue;
-      const int j = jlist[jj] & NEIGHMASK;
-      const double same = (mol[i] == mol[j]) ? 1.0 : 0.0;
-      z[i][0] += 1.0;
-      z[i][1] += same;
-      if (newton_pair || j < nlocal) {
-        z[j][0] += 1.0;
-        z[j][1] += same;
-      }
+  pair->for_each_contact([&](int i, int j) {
+    const double same = (mol[i] == mol[j]) ? 1.0 : 0.0;
+    z[i][0] += 1.0;
+    z[i][1] += same;
+    if (newton_pair || j < nlocal) {
+      z[j][0] += 1.0;
+      z[j][1] += same;
     }
-  }
+  });
   if (newton_pair) AggJKRCompat::reverse_comm_compute(comm, this);
 }
 

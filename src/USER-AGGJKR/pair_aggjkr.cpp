@@ -920,6 +920,27 @@ void PairAggJKR::evaluate_batch(ContactBatch &b, double **f, double **torque, in
   b.n = 0;
 }
 
+/* ---------------------------------------------------------------------- */
+
+void PairAggJKR::check_contact_flags(const std::string &who) const
+{
+  int ready = list && fix_history && (list->inum == 0 || fix_history->firstflag);
+  int ready_all = 0;
+  MPI_Allreduce(&ready, &ready_all, 1, MPI_INT, MPI_MIN, world);
+  if (!ready_all) error->all(FLERR, "{} needs a force evaluation first (run 0)", who);
+}
+
+void PairAggJKR::for_each_contact(const std::function<void(int, int)> &touch) const
+{
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const int *flag = fix_history->firstflag[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++)
+      if (flag[jj]) touch(i, jlist[jj] & NEIGHMASK);
+  }
+}
+
 /* ----------------------------------------------------------------------
    neighbor index of j in i's list, -1 if j is not a neighbor of i
 ------------------------------------------------------------------------- */

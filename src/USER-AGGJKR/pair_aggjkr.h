@@ -20,6 +20,7 @@ PairStyle(aggjkr,PairAggJKR);
 
 #include "pair.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -68,8 +69,16 @@ class PairAggJKR : public Pair {
   const Material *type_material(int itype) const;
   // 'tangential wada': grain-grain contacts have sliding, rolling, twisting
   bool frictional() const { return tangential == TANGENTIAL_WADA; }
-  // the contact flags per neighbor pair (firstflag), for agg/coordination
-  class FixNeighHistory *history_fix() const { return fix_history; }
+  // an error naming 'who' unless the contact flags of the neighbor list
+  // exist, i.e. a force evaluation has run. Collective: a rank that owns
+  // no grains (a pile on the lower half of a box split in z) has no flags
+  // and is fine, and a rank-local error->all would leave the other ranks
+  // waiting in their next collective call for ever
+  void check_contact_flags(const std::string &who) const;
+  // touch(i, j) for each pair of grains in contact in this rank's half
+  // neighbor list: i local, j local or a ghost (with newton off a contact
+  // with a ghost is listed by both owners); after check_contact_flags()
+  void for_each_contact(const std::function<void(int, int)> &touch) const;
   // the running totals and the kept force velocities
   class FixAggJKRStats *stats_fix() const { return fix_stats; }
   // the run's one pair aggjkr (or aggjkr/omp), nullptr if there is none;
