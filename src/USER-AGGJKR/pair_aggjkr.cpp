@@ -18,6 +18,7 @@
 #include "aggjkr_tangential_law.h"
 
 #include "aggjkr_compat.h"
+#include "aggjkr_cores.h"
 #include "aggjkr_kernels.h"
 #include "atom.h"
 #include "comm.h"
@@ -38,12 +39,8 @@
 
 #include <cmath>
 #include <cstring>
-#include <thread>
-#include <vector>
-#if defined(__linux__)
-#include <sched.h>
-#endif
 #include <string>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using AggJKR::Contact;
@@ -197,70 +194,6 @@ void PairAggJKR::settings(int narg, char **arg)
   }
 }
 
-/* ----------------------------------------------------------------------
-   threads and ranks against the cores they may run on. A rank bound to
-   fewer cores than it has OpenMP threads (mpirun binds each rank to one
-   core by default) runs its threads in turn: always a warning, an error
-   with check_cores yes. With check_cores yes, also ranks x threads per
-   node above the node's online cores.
-------------------------------------------------------------------------- */
-
-static int cores_of_this_process()
-{
-#if defined(__linux__) && defined(CPU_COUNT)
-  cpu_set_t set;
-  if (sched_getaffinity(0, sizeof(set), &set) == 0) return CPU_COUNT(&set);
-#endif
-  return (int) std::thread::hardware_concurrency();
-}
-
-void PairAggJKR::check_threads_and_cores()
-{
-  // package omp sets one thread count for all ranks; the binding is per rank
-  const int nthreads = comm->nthreads;
-  int bound = cores_of_this_process();
-  if (bound <= 0) bound = nthreads;    // unknown: nothing to say
-  int fewest = bound;
-  MPI_Allreduce(&bound, &fewest, 1, MPI_INT, MPI_MIN, world);
-  if (nthreads > fewest) {
-    const std::string msg = fmt::format(
-        "Pair aggjkr: a rank has {} OpenMP threads but may run on only {} core(s) (its CPU "
-        "affinity); its threads take turns. Bind each rank to as many cores as threads (Open "
-        "MPI: mpirun --map-by slot:PE={} or --bind-to none) or lower 'package omp'",
-        nthreads, fewest, nthreads);
-    if (check_cores) error->all(FLERR, msg);
-    if (comm->me == 0) error->warning(FLERR, msg);
-  }
-  if (!check_cores) return;
-
-  // ranks on this node: by processor name (MPI-1, also in LAMMPS's MPI stubs)
-  char name[MPI_MAX_PROCESSOR_NAME] = {0};
-  int len = 0;
-  MPI_Get_processor_name(name, &len);
-  std::vector<char> names((size_t) comm->nprocs * MPI_MAX_PROCESSOR_NAME);
-  MPI_Allgather(name, MPI_MAX_PROCESSOR_NAME, MPI_CHAR, names.data(), MPI_MAX_PROCESSOR_NAME,
-                MPI_CHAR, world);
-  int ranks_here = 0;
-  for (int p = 0; p < comm->nprocs; p++)
-    if (strncmp(name, &names[(size_t) p * MPI_MAX_PROCESSOR_NAME], MPI_MAX_PROCESSOR_NAME) == 0)
-      ranks_here++;
-  const int online = (int) std::thread::hardware_concurrency();
-  // the lowest rank on an oversubscribed node names it, and all ranks stop
-  // together (error->one from several ranks at once lost the message)
-  const int over = (online > 0 && ranks_here * nthreads > online) ? comm->me : comm->nprocs;
-  int first = comm->nprocs;
-  MPI_Allreduce(&over, &first, 1, MPI_INT, MPI_MIN, world);
-  if (first == comm->nprocs) return;
-  int numbers[2] = {ranks_here, online};
-  MPI_Bcast(numbers, 2, MPI_INT, first, world);
-  MPI_Bcast(name, MPI_MAX_PROCESSOR_NAME, MPI_CHAR, first, world);
-  name[MPI_MAX_PROCESSOR_NAME - 1] = '\0';
-  error->all(FLERR,
-             "Pair aggjkr (check_cores yes): {} ranks x {} OpenMP threads on node {} need {} "
-             "cores, but it has {}; use fewer ranks per node or fewer threads",
-             numbers[0], nthreads, name, numbers[0] * nthreads, numbers[1]);
-}
-
 /* ---------------------------------------------------------------------- */
 
 void PairAggJKR::init_style()
@@ -282,7 +215,7 @@ void PairAggJKR::init_style()
   for (int ic = 0; ic < modify->ncompute; ic++)
     for (const char *style : {"^pair/local", "^group/group", "^stress/mop"})
       if (utils::strmatch(modify->compute[ic]->style, style)) velocities_every_step = true;
-  check_threads_and_cores();
+  check_threads_and_cores(lmp, "Pair aggjkr", "check_cores yes", check_cores);
 #if !AGGJKR_MODERN_LAMMPS
   // 29Sep2021's fix NEIGH_HISTORY clears the special bits of the neighbor
   // list, so a bonded pair that special_bonds keeps in the list (lj 0 but

@@ -191,7 +191,6 @@ class PairAggJKR : public Pair {
   void check_friction_setup();
   void check_timestep();
   void find_uniform_type();
-  void check_threads_and_cores();
   void check_radii_within_cutoff();
   void check_overlaps();
   int find_touch(int, int) const;
