@@ -41,8 +41,8 @@ int AggregateCentres::compute(int groupbit)
   cchunk->compute_ichunk();
   ichunk = cchunk->ichunk;
 
-  // per aggregate: mass, 3 mass-weighted positions, 3 momenta, grain count
-  const int nsums = 8 * nchunk;
+  // per aggregate: mass, 3 mass-weighted positions, 3 momenta
+  const int nsums = 7 * nchunk;
   std::vector<double> local(nsums, 0.0), all(nsums, 0.0);
   double **x = atom->x;
   double **v = atom->v;
@@ -62,13 +62,12 @@ int AggregateCentres::compute(int groupbit)
     const double m = rmass ? rmass[i] : tmass[type[i]];
     double u[3];
     domain->unmap(x[i], image[i], u);
-    double *row = &local[8 * c];
+    double *row = &local[7 * c];
     row[0] += m;
     for (int d = 0; d < 3; d++) {
       row[1 + d] += m * u[d];
       row[4 + d] += m * v[i][d];
     }
-    row[7] += 1.0;
   }
   MPI_Allreduce(local.data(), all.data(), nsums, MPI_DOUBLE, MPI_SUM, world);
   // a grain in no aggregate is left out of every sum: the statistics would
@@ -83,13 +82,11 @@ int AggregateCentres::compute(int groupbit)
                who, outside_all, chunk_id);
 
   mass.assign(nchunk, 0.0);
-  count.assign(nchunk, 0.0);
   com.assign(3 * nchunk, 0.0);
   vcm.assign(3 * nchunk, 0.0);
   for (int c = 0; c < nchunk; c++) {
-    const double *row = &all[8 * c];
+    const double *row = &all[7 * c];
     mass[c] = row[0];
-    count[c] = row[7];
     if (row[0] <= 0.0) continue;
     for (int d = 0; d < 3; d++) {
       com[3 * c + d] = row[1 + d] / row[0];

@@ -2,9 +2,12 @@
    SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
    USER-AGGJKR: centres of mass and velocities of aggregates (chunks of a
    compute chunk/atom, normally 'molecule'), with positions unwrapped by
-   image flags so an aggregate spanning a periodic boundary stays whole.
-   The same sums as compute com/chunk and vcm/chunk, shared by the
-   package's aggregate computes.
+   image flags so an aggregate spanning a periodic boundary stays whole,
+   for the package's aggregate computes. The sums of compute com/chunk and
+   vcm/chunk, not those computes: one pass and one reduction give masses,
+   centres and velocities together with the check that every grain is in
+   an aggregate (com/chunk skips such grains silently), where the computes
+   would take two internal computes per aggregate compute and a third pass.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_AGGJKR_AGGREGATES_H
@@ -26,8 +29,7 @@ class AggregateCentres : protected Pointers {
 
   int nchunk;
   std::vector<double> mass;       // per aggregate
-  std::vector<double> com, vcm;   // per aggregate, 3 values each (com unwrapped)
-  std::vector<double> count;      // grains per aggregate
+  std::vector<double> com, vcm;   // per aggregate, 3 values each (com in the box)
   int *ichunk;                    // per local atom: 1..nchunk, 0 if not in one
 
  private:
