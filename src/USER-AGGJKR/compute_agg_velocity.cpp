@@ -10,6 +10,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_wall_aggjkr.h"
+#include "math_extra.h"
 #include "memory.h"
 #include "update.h"
 #include "utils.h"
@@ -21,20 +22,17 @@ using namespace LAMMPS_NS;
 
 /* L . I^-1 L / 2 for the angular momentum L and the symmetric inertia
    tensor I (xx yy zz xy xz yz); 0 for a tensor without an inverse (an
-   aggregate of one grain, or grains on a line) */
+   aggregate of one grain, or grains on a line), which MathExtra::invert3
+   would divide by a zero determinant */
 
 static double rigid_rotation_energy(const double *L, const double *I)
 {
-  const double a = I[0], b = I[1], c = I[2], xy = I[3], xz = I[4], yz = I[5];
-  // adjugate of [[a xy xz] [xy b yz] [xz yz c]]
-  const double A00 = b * c - yz * yz, A11 = a * c - xz * xz, A22 = a * b - xy * xy;
-  const double A01 = xz * yz - xy * c, A02 = xy * yz - xz * b, A12 = xy * xz - a * yz;
-  const double det = a * A00 + xy * A01 + xz * A02;
-  if (!(det > 1e-12 * a * b * c)) return 0.0;
-  const double w0 = (A00 * L[0] + A01 * L[1] + A02 * L[2]) / det;
-  const double w1 = (A01 * L[0] + A11 * L[1] + A12 * L[2]) / det;
-  const double w2 = (A02 * L[0] + A12 * L[1] + A22 * L[2]) / det;
-  return 0.5 * (w0 * L[0] + w1 * L[1] + w2 * L[2]);
+  const double m[3][3] = {{I[0], I[3], I[4]}, {I[3], I[1], I[5]}, {I[4], I[5], I[2]}};
+  if (!(MathExtra::det3(m) > 1e-12 * I[0] * I[1] * I[2])) return 0.0;
+  double inverse[3][3], w[3];
+  MathExtra::invert3(m, inverse);
+  MathExtra::matvec(inverse, L, w);
+  return 0.5 * MathExtra::dot3(w, L);
 }
 
 /* compute ID group agg/velocity CHUNK_ID WALL_FIX_ID R_AGG */
