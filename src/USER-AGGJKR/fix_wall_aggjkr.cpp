@@ -602,14 +602,14 @@ void FixWallAggJKR::apply_walls(bool step_taken)
                "grains out of the fix group",
                sums.untyped, itype, itype, itype);
   }
-  step_sum[0] = sums.force[BOTTOM];
-  step_sum[1] = sums.force[TOP];
-  step_sum[2] = sums.energy;
-  step_sum[3] = sums.contacts[BOTTOM];
-  step_sum[4] = sums.contacts[TOP];
-  totals[3] += sums.break_energy;
-  totals[4] += sums.slip_energy;
-  totals[5] += sums.stiffening;
+  step_sum[STEP_FORCE_BOTTOM] = sums.force[BOTTOM];
+  step_sum[STEP_FORCE_TOP] = sums.force[TOP];
+  step_sum[STEP_WALL_ENERGY] = sums.energy;
+  step_sum[STEP_CONTACTS_BOTTOM] = sums.contacts[BOTTOM];
+  step_sum[STEP_CONTACTS_TOP] = sums.contacts[TOP];
+  totals[TOTAL_BREAK_ENERGY] += sums.break_energy;
+  totals[TOTAL_SLIP_ENERGY] += sums.slip_energy;
+  totals[TOTAL_STIFFENING] += sums.stiffening;
   const double power_sum = sums.power;
 
   // running totals at each step of a run (not in the setup of one): work by
@@ -617,15 +617,18 @@ void FixWallAggJKR::apply_walls(bool step_taken)
   // previous evaluation) and damping losses
   {
     const double pos[2] = {zlo, ztop};
+    const double force[2] = {step_sum[STEP_FORCE_BOTTOM], step_sum[STEP_FORCE_TOP]};
     if (step_taken) {
       // a wall moving by dz does work F_wall_on_grains . dz on the grains:
       // +F at the bottom (force up, dz up), -F at the top
-      totals[0] += 0.5 * (prev_force[0] + step_sum[0]) * (pos[0] - prev_position[0]);
-      totals[1] -= 0.5 * (prev_force[1] + step_sum[1]) * (pos[1] - prev_position[1]);
-      totals[2] += power_sum * update->dt;
+      totals[TOTAL_WORK_BOTTOM] +=
+          0.5 * (prev_force[BOTTOM] + force[BOTTOM]) * (pos[BOTTOM] - prev_position[BOTTOM]);
+      totals[TOTAL_WORK_TOP] -=
+          0.5 * (prev_force[TOP] + force[TOP]) * (pos[TOP] - prev_position[TOP]);
+      totals[TOTAL_DAMPING_ENERGY] += power_sum * update->dt;
     }
     for (int w = 0; w < 2; w++) {
-      prev_force[w] = step_sum[w];
+      prev_force[w] = force[w];
       prev_position[w] = pos[w];
     }
   }
@@ -637,37 +640,37 @@ void FixWallAggJKR::apply_walls(bool step_taken)
 void FixWallAggJKR::reduce()
 {
   if (reduced) return;
-  double local[12], all[12];
-  for (int k = 0; k < 5; k++) local[k] = step_sum[k];
-  for (int k = 0; k < 4; k++) local[5 + k] = totals[k];
+  // one reduction: the step's sums, the totals and the grains' volume
+  constexpr int TOTAL = NSTEP_SUMS, VOLUME = NSTEP_SUMS + NTOTALS, NREDUCE = VOLUME + 1;
+  double local[NREDUCE], all[NREDUCE];
+  for (int k = 0; k < NSTEP_SUMS; k++) local[k] = step_sum[k];
+  for (int k = 0; k < NTOTALS; k++) local[TOTAL + k] = totals[k];
   double vol = 0.0;
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit) vol += atom->radius[i] * atom->radius[i] * atom->radius[i];
-  local[9] = 4.0 * AggJKR::JKR_PI / 3.0 * vol;
-  local[10] = totals[4];
-  local[11] = totals[5];
-  MPI_Allreduce(local, all, 12, MPI_DOUBLE, MPI_SUM, world);
+  local[VOLUME] = 4.0 * AggJKR::JKR_PI / 3.0 * vol;
+  MPI_Allreduce(local, all, NREDUCE, MPI_DOUBLE, MPI_SUM, world);
 
   const double t = elapsed();
   const double ztop = top_position(t);
   const double area = domain->xprd * domain->yprd;
-  global[FORCE_BOTTOM] = all[0];
-  global[FORCE_TOP] = all[1];
-  global[PRESSURE_BOTTOM] = all[0] / area;
-  global[PRESSURE_TOP] = all[1] / area;
+  global[FORCE_BOTTOM] = all[STEP_FORCE_BOTTOM];
+  global[FORCE_TOP] = all[STEP_FORCE_TOP];
+  global[PRESSURE_BOTTOM] = all[STEP_FORCE_BOTTOM] / area;
+  global[PRESSURE_TOP] = all[STEP_FORCE_TOP] / area;
   global[GAP] = ztop - zlo;
   global[TOP_POSITION] = ztop;
   global[TOP_SPEED] = -top_velocity(t);
-  global[FILLING] = all[9] / (area * (ztop - zlo));
-  global[WORK_BOTTOM] = all[5];
-  global[WORK_TOP] = all[6];
-  global[WALL_ENERGY] = all[2];
-  global[DAMPING_ENERGY] = all[7];
-  global[BREAK_ENERGY] = all[8];
-  global[CONTACTS_BOTTOM] = all[3];
-  global[CONTACTS_TOP] = all[4];
-  global[SLIP_ENERGY] = all[10];
-  global[STIFFENING] = all[11];
+  global[FILLING] = all[VOLUME] / (area * (ztop - zlo));
+  global[WORK_BOTTOM] = all[TOTAL + TOTAL_WORK_BOTTOM];
+  global[WORK_TOP] = all[TOTAL + TOTAL_WORK_TOP];
+  global[WALL_ENERGY] = all[STEP_WALL_ENERGY];
+  global[DAMPING_ENERGY] = all[TOTAL + TOTAL_DAMPING_ENERGY];
+  global[BREAK_ENERGY] = all[TOTAL + TOTAL_BREAK_ENERGY];
+  global[CONTACTS_BOTTOM] = all[STEP_CONTACTS_BOTTOM];
+  global[CONTACTS_TOP] = all[STEP_CONTACTS_TOP];
+  global[SLIP_ENERGY] = all[TOTAL + TOTAL_SLIP_ENERGY];
+  global[STIFFENING] = all[TOTAL + TOTAL_STIFFENING];
   reduced = true;
 }
 

@@ -21,7 +21,6 @@ FixStyle(wall/aggjkr,FixWallAggJKR);
 
 #include "fix.h"
 
-
 #include <string>
 #include <vector>
 
@@ -111,10 +110,18 @@ class FixWallAggJKR : public Fix {
   double **state;
   int state_width;
 
-  // this rank's share of the current step and of the running totals
-  double step_sum[5];    // F_bottom, F_top, wall energy, contacts bottom, contacts top
-  // work bottom, work top, damping energy, break energy, slip energy, stiffening
-  double totals[6];
+  // this rank's share of the current step's sums
+  enum {
+    STEP_FORCE_BOTTOM, STEP_FORCE_TOP, STEP_WALL_ENERGY, STEP_CONTACTS_BOTTOM,
+    STEP_CONTACTS_TOP, NSTEP_SUMS
+  };
+  double step_sum[NSTEP_SUMS];
+  // this rank's share of the running totals, in this order in restart files
+  enum {
+    TOTAL_WORK_BOTTOM, TOTAL_WORK_TOP, TOTAL_DAMPING_ENERGY, TOTAL_BREAK_ENERGY,
+    TOTAL_SLIP_ENERGY, TOTAL_STIFFENING, NTOTALS
+  };
+  double totals[NTOTALS];
   double prev_force[2], prev_position[2];    // at the previous evaluation
   bool reduced;
   double global[NVECTOR];
