@@ -139,14 +139,12 @@ void FixAggJKRStats::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
   const int values = static_cast<int>(extra[nlocal][m]) - 1;
+  // restart() has checked the file's format; another count is a damaged file
+  if (values != PER_ATOM)
+    error->one(FLERR, "Pair aggjkr: the restart file's per-atom state has {} values, its "
+               "format has {}: the file is damaged", values, PER_ATOM);
   set_arrays(nlocal);
   id_seen[nlocal] = extra[nlocal][m + 1];
-  // files of format 1 hold the ID only: no velocities to continue from
-  if (values == 1) return;
-  if (values != PER_ATOM)
-    error->one(FLERR, "Pair aggjkr: the restart file's per-atom state has {} values, this "
-               "build reads 1 or {}: it was written by a newer USER-AGGJKR",
-               values, PER_ATOM);
   for (int k = 0; k < VELOCITIES; k++) {
     force_velocities[nlocal][k] = extra[nlocal][m + 2 + k];
     end_velocities[nlocal][k] = extra[nlocal][m + 2 + VELOCITIES + k];
@@ -294,14 +292,12 @@ int FixAggJKRStats::setmask()
   return 0;
 }
 
-/* Global restart data: a format tag, the step of the kept force
-   velocities, then the totals. Format 2 (-1002 - NTOTALS in the first
-   value) adds the step to format 1 (-NTOTALS); files of the frictionless
-   first version begin with FORMED >= 0 and hold four totals. Files before
-   format 2 resume without continuing the forces. */
+/* Global restart data: the format tag FORMAT_2 - NTOTALS, the step of
+   the kept force velocities, then the totals. Format 1 has the tag
+   -NTOTALS, format 0 no tag (its first value, a total, is >= 0): both are
+   refused by name. */
 
 static constexpr double FORMAT_2 = -1002.0;
-static constexpr int FIRST_VERSION_TOTALS = 4;
 
 void FixAggJKRStats::write_restart(FILE *fp)
 {
@@ -313,19 +309,17 @@ void FixAggJKRStats::restart(char *buf)
 {
   double first;
   memcpy(&first, buf, sizeof(double));
-  for (double &t : totals) t = 0.0;
-  carried = false;
-  if (first >= 0.0) {
-    AggJKR::read_summed(buf, comm->me, nullptr, 0, totals, FIRST_VERSION_TOTALS);
-    return;
+  if (first != FORMAT_2 - NTOTALS) {
+    const int format = first <= FORMAT_2 ? 2 : (first < 0.0 ? 1 : 0);
+    error->all(FLERR,
+               "Pair aggjkr: the restart file holds its running totals in format {} (tag {}), "
+               "this build reads format 2 with {} totals (tag {}) only: resume the run with "
+               "the USER-AGGJKR version that wrote the file, or start anew from a data file "
+               "(write_data with that version)",
+               format, first, (int) NTOTALS, FORMAT_2 - NTOTALS);
   }
-  const bool with_step = first <= FORMAT_2;
-  const int n = (int) (with_step ? FORMAT_2 - first : -first);
-  if (n > NTOTALS)
-    error->all(FLERR, "Restart file holds {} pair aggjkr totals, this build knows {}: it was "
-               "written by a newer USER-AGGJKR", n, (int) NTOTALS);
-  double head[2] = {0.0, -1.0};
-  AggJKR::read_summed(buf, comm->me, head, with_step ? 2 : 1, totals, n);
+  double head[2];
+  AggJKR::read_summed(buf, comm->me, head, 2, totals, NTOTALS);
   force_step = (bigint) head[1];
-  carried = with_step;
+  carried = true;
 }

@@ -690,53 +690,48 @@ double FixWallAggJKR::compute_vector(int n)
    global restart: elapsed time and running totals (all ranks call this)
 ------------------------------------------------------------------------- */
 
-// first value of the global restart data: a negative format tag, since the
-// files of the first version began with the elapsed time (>= 0); format 3
-// adds the friction totals (slip energy, stiffening), format 4 zlo
-static constexpr double RESTART_FORMAT_2 = -2.0;
-static constexpr double RESTART_FORMAT_3 = -3.0;
-static constexpr double RESTART_FORMAT_4 = -4.0;
+// first value of the global restart data: the format, negative (data that
+// begins with a value >= 0, the elapsed time, is of format 1)
+static constexpr double RESTART_FORMAT = -4.0;
+static constexpr int RESTART_HEAD = 7;
 
 void FixWallAggJKR::write_restart(FILE *fp)
 {
   // the squeeze settings go along so that a resumed run can check them
-  const double head[7] = {RESTART_FORMAT_4, elapsed(), (double) squeeze, tau, speed, zhi0, zlo};
-  AggJKR::write_summed(fp, world, comm->me, head, 7, totals, 6);
+  const double head[RESTART_HEAD] = {RESTART_FORMAT, elapsed(), (double) squeeze, tau, speed,
+                                     zhi0, zlo};
+  AggJKR::write_summed(fp, world, comm->me, head, RESTART_HEAD, totals, NTOTALS);
 }
 
 void FixWallAggJKR::restart(char *buf)
 {
   double first;
   memcpy(&first, buf, sizeof(double));
-  for (double &t : totals) t = 0.0;
-  if (first == RESTART_FORMAT_2 || first == RESTART_FORMAT_3 || first == RESTART_FORMAT_4) {
-    const int nhead = first == RESTART_FORMAT_4 ? 7 : 6;
-    double head[7];
-    AggJKR::read_summed(buf, comm->me, head, nhead, totals, first == RESTART_FORMAT_2 ? 4 : 6);
-    elapsed_time = head[1];
-    // the wall's position is zlo + (zhi0 - zlo) f(t): other settings than
-    // those the file was written with would move it at once (files before
-    // format 4 do not say zlo)
-    const bool same_zlo = nhead < 7 || head[6] == zlo;
-    const bool same = (int) head[2] == (int) squeeze && head[3] == tau && head[4] == speed &&
-        head[5] == zhi0 && same_zlo;
-    if (!same) {
-      const char *mode[3] = {"none", "exp", "velocity"};
-      const int m = (int) head[2];
-      error->all(FLERR,
-                 "Fix wall/aggjkr {}: the restart file was written with squeeze {} (tau {}, "
-                 "speed {}), zlo {} and zhi {}; this fix has squeeze {} (tau {}, speed {}), "
-                 "zlo {} and zhi {}: the walls would jump. Give the same settings (e.g. the "
-                 "same -var tau). A fix with another ID starts a new squeeze at t = 0 from "
-                 "the zlo and zhi of its command, with no wall contacts: to go on from the "
-                 "walls' present positions give it zlo and zhi where they are now",
-                 id, (m >= 0 && m <= 2) ? mode[m] : "?", head[3], head[4],
-                 nhead == 7 ? fmt::format("{}", head[6]) : std::string("(not in the file)"),
-                 head[5], mode[squeeze], tau, speed, zlo, zhi0);
-    }
-  } else {
-    // first format: elapsed time, totals
-    AggJKR::read_summed(buf, comm->me, &elapsed_time, 1, totals, 4);
+  if (first != RESTART_FORMAT)
+    error->all(FLERR,
+               "Fix wall/aggjkr {}: the restart file holds the walls' state in format {}, this "
+               "build reads format {} only: resume the run with the USER-AGGJKR version that "
+               "wrote the file, or start anew from a data file (write_data with that version)",
+               id, first < 0.0 ? -first : 1.0, -RESTART_FORMAT);
+  double head[RESTART_HEAD];
+  AggJKR::read_summed(buf, comm->me, head, RESTART_HEAD, totals, NTOTALS);
+  elapsed_time = head[1];
+  // the wall's position is zlo + (zhi0 - zlo) f(t): other settings than
+  // those the file was written with would move it at once
+  const bool same = (int) head[2] == (int) squeeze && head[3] == tau && head[4] == speed &&
+      head[5] == zhi0 && head[6] == zlo;
+  if (!same) {
+    const char *mode[3] = {"none", "exp", "velocity"};
+    const int m = (int) head[2];
+    error->all(FLERR,
+               "Fix wall/aggjkr {}: the restart file was written with squeeze {} (tau {}, "
+               "speed {}), zlo {} and zhi {}; this fix has squeeze {} (tau {}, speed {}), "
+               "zlo {} and zhi {}: the walls would jump. Give the same settings (e.g. the "
+               "same -var tau). A fix with another ID starts a new squeeze at t = 0 from "
+               "the zlo and zhi of its command, with no wall contacts: to go on from the "
+               "walls' present positions give it zlo and zhi where they are now",
+               id, (m >= 0 && m <= 2) ? mode[m] : "?", head[3], head[4], head[6], head[5],
+               mode[squeeze], tau, speed, zlo, zhi0);
   }
   // the grains are checked against the restored walls too (setup)
   restored = true;
