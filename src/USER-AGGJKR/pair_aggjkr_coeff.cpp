@@ -28,10 +28,11 @@
 using namespace LAMMPS_NS;
 using AggJKR::Contact;
 
-// pair restart data: a negative first int is the format (older files begin
-// with setflag[1][1], 0 or 1); format 2 adds the tangential model and
-// roll_crit
-static constexpr int RESTART_FORMAT = -2;
+// pair restart data: the settings (write_restart_settings, which pair_style
+// hybrid writes alone), then the coefficients. The settings begin with the
+// format, negative (data that begins with 0 or 1, setflag[1][1], is of
+// format 1); format 3 has the settings tangential and check_cores
+static constexpr int RESTART_FORMAT = -3;
 
 /* ----------------------------------------------------------------------
    the per-type-pair arrays: coefficients, their mixed constants, and the
@@ -277,13 +278,43 @@ const PairAggJKR::Material *PairAggJKR::type_material(int itype) const
 
 /* ---------------------------------------------------------------------- */
 
+void PairAggJKR::write_restart_settings(FILE *fp)
+{
+  const int format = RESTART_FORMAT;
+  const int strict = check_cores ? 1 : 0;
+  fwrite(&format, sizeof(int), 1, fp);
+  fwrite(&tangential, sizeof(int), 1, fp);
+  fwrite(&strict, sizeof(int), 1, fp);
+}
+
+/* ----------------------------------------------------------------------
+   the model of the restart file's contacts is kept: init_style() stops a
+   run whose input asks for another (the history would be misread)
+------------------------------------------------------------------------- */
+
+void PairAggJKR::read_restart_settings(FILE *fp)
+{
+  int values[3] = {0, TANGENTIAL_NONE, 0};
+  if (comm->me == 0) utils::sfread(FLERR, &values[0], sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&values[0], 1, MPI_INT, 0, world);
+  if (values[0] != RESTART_FORMAT)
+    error->all(FLERR,
+               "Pair aggjkr: the restart file holds the pair's settings and coefficients in "
+               "format {}, this build reads format {} only: resume the run with the USER-AGGJKR "
+               "version that wrote the file, or start anew from a data file (write_data with "
+               "that version)",
+               values[0] < 0 ? -values[0] : 1, -RESTART_FORMAT);
+  if (comm->me == 0) utils::sfread(FLERR, &values[1], sizeof(int), 2, fp, nullptr, error);
+  MPI_Bcast(&values[1], 2, MPI_INT, 0, world);
+  tangential = restart_tangential = values[1];
+  check_cores = values[2] != 0;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void PairAggJKR::write_restart(FILE *fp)
 {
-  const int format = RESTART_FORMAT;
-  fwrite(&format, sizeof(int), 1, fp);
-  fwrite(&tangential, sizeof(int), 1, fp);
+  write_restart_settings(fp);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
@@ -292,39 +323,20 @@ void PairAggJKR::write_restart(FILE *fp)
     }
 }
 
-/* ----------------------------------------------------------------------
-   also reads the files of earlier versions, which have no format and
-   tangential model (they are frictionless) and 4 material values
-------------------------------------------------------------------------- */
+/* ---------------------------------------------------------------------- */
 
 void PairAggJKR::read_restart(FILE *fp)
 {
+  read_restart_settings(fp);
   allocate();
   const int me = comm->me;
-  int first = 0;
-  if (me == 0) utils::sfread(FLERR, &first, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(&first, 1, MPI_INT, 0, world);
-  const bool versioned = first < 0;
-  if (versioned && first != RESTART_FORMAT)
-    error->all(FLERR, "Pair aggjkr restart data of format {} is unknown to this build (it "
-               "reads {}): the file was written by a newer USER-AGGJKR", -first, -RESTART_FORMAT);
-  restart_tangential = TANGENTIAL_NONE;
-  if (versioned && me == 0)
-    utils::sfread(FLERR, &restart_tangential, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(&restart_tangential, 1, MPI_INT, 0, world);
-  tangential = restart_tangential;
-  const int nvalues = versioned ? AggJKR::MATERIAL_VALUES : 4;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
-      pairmat[i][j] = Material{0.0, 0.0, 0.0, 0.0, 0.0};
       if (me == 0) {
-        // an older file's first int was setflag[1][1]
-        if (versioned || i > 1 || j > 1)
-          utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-        else
-          setflag[i][j] = first;
+        utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
         utils::sfread(FLERR, &explicit_coeff[i][j], sizeof(int), 1, fp, nullptr, error);
-        utils::sfread(FLERR, &pairmat[i][j], sizeof(double), nvalues, fp, nullptr, error);
+        utils::sfread(FLERR, &pairmat[i][j], sizeof(double), AggJKR::MATERIAL_VALUES, fp,
+                      nullptr, error);
       }
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       MPI_Bcast(&explicit_coeff[i][j], 1, MPI_INT, 0, world);

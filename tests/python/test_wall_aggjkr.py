@@ -3,6 +3,7 @@
 hysteresis, wall motion, energy balance, MPI, bad input."""
 import math
 import os
+import struct
 import subprocess
 
 import numpy as np
@@ -82,6 +83,34 @@ def test_wall_contact_survives_restart(tmp_path):
     assert lmp.numpy.extract_atom("f")[0][2] == pytest.approx(f_band, rel=1e-12)
     assert f_band == pytest.approx(reference_force(-0.6), rel=1e-9)
     lmp.close()
+
+
+@pytest.mark.parametrize("what,tag,other,message", [
+    ("pair", struct.pack("<5i", -3, 0, 0, 1, 1), struct.pack("<5i", -2, 0, 0, 1, 1),
+     "pair's settings and coefficients in format 2, this build reads format 3 only"),
+    ("pair totals", struct.pack("<d", -1008.0), struct.pack("<d", -6.0),
+     "running totals in format 1 (tag -6), this build reads format 2"),
+    ("walls", struct.pack("<d", -4.0), struct.pack("<d", -3.0),
+     "walls' state in format 3, this build reads format 4 only"),
+])
+def test_restart_file_of_another_format_is_refused(tmp_path, what, tag, other, message):
+    """Each style reads its one restart format: a file whose pair, totals
+    or wall state carries another format tag stops the run, naming the
+    format and what to do."""
+    lmp = new_lammps()
+    lmp.commands_string(ONE_GRAIN.format(ice=ICE_FILE, squeeze="squeeze none"))
+    grain_at(lmp, R_GRAIN - 0.5 * D0)
+    rst = tmp_path / "wall.restart"
+    lmp.command(f"write_restart {rst}")
+    lmp.close()
+    data = rst.read_bytes()
+    assert data.count(tag) == 1, what
+    (tmp_path / "other.restart").write_bytes(data.replace(tag, other))
+    rc, out = run_lmp("read_restart other.restart\nneighbor 2e-8 bin\n"
+                      "fix walls all wall/aggjkr zlo 0 zhi 9e-7 squeeze none\nrun 0\n",
+                      str(tmp_path))
+    assert rc != 0 and message in out, out[-2000:]
+    assert "resume the run with the USER-AGGJKR version that wrote the file" in out
 
 
 def test_grain_settles_at_delta0():
