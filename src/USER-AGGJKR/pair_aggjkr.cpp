@@ -556,8 +556,9 @@ bool PairAggJKR::begin_forces()
    style (nullptr here). Instantiated for the common case of one kind of
    contact (UNIFORM: one grain type of one radius), whose batch carries no
    per-contact constants, for newton on and off, and with and without
-   FRICTION (the tangential springs; the frictionless instances are the
-   force loop as it was before friction existed).
+   FRICTION (the tangential springs: the frictionless instances carry no
+   spring history or torques, so their loop stays as short and as
+   vectorisable as the normal law alone).
 ------------------------------------------------------------------------- */
 
 void PairAggJKR::contact_loop(int iifrom, int iito, double **f, double **torque,
