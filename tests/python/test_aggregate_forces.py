@@ -220,8 +220,8 @@ run 0
 @pytest.mark.parametrize("compute", [f"agg/contact chunk {RAGG} forces yes", "agg/coordination"])
 def test_computes_need_ghost_molecule_ids(compute):
     """A fix property/atom with 'ghost yes' that does not hold mol does not
-    make the molecule IDs of ghosts valid (agg/coordination used to accept
-    it); the check compares the communicated IDs."""
+    make the molecule IDs of ghosts valid (a check for any fix with 'ghost
+    yes' would accept it); the check compares the communicated IDs."""
     from conftest import new_lammps
     lmp = new_lammps()
     lmp.commands_string(BOX.replace("fix prop all property/atom mol ghost yes",

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
-"""Workflows that used to crash, stop at start or give silently wrong
-numbers (the second robustness review): each now works, or stops with an
-error that names the cause and the remedy."""
+"""Workflows that can crash, stop at start or give silently wrong numbers
+unless the code sees them (found by the second robustness review): each
+works, or stops with an error that names the cause and the remedy."""
 import os
 import subprocess
 import tempfile
