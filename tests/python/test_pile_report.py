@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from aggjkr.cli import main
+from aggjkr.analysis import pile
 from aggjkr.io import pile_run
 from aggjkr.io.readers import FormatError
 from aggjkr.physics import model
@@ -102,20 +103,20 @@ def test_summary_numbers_against_their_definitions(tmp_path):
     make_run(tmp_path)
     run = pile_run.PileRun(str(tmp_path))
     # tau recovered from L_z(t)
-    assert run.tau() == pytest.approx(TAU, rel=1e-9)
+    assert pile.squeeze_tau(run) == pytest.approx(TAU, rel=1e-9)
     # the wall speed from the rows is L_z / tau, so P_dyn falls as 1/phi
-    v = run.v_wall()
+    v = pile.wall_speed(run)
     assert v[1:-1] == pytest.approx(run.curve["L_z"][1:-1] / TAU, rel=2e-4)
     pd = model.P_dyn(run.curve["phi"], v)
     assert pd[-2] / pd[1] == pytest.approx(run.curve["phi"][1] / run.curve["phi"][-2], rel=1e-3)
     # measured = model by construction: every reached ratio is 1
-    for s0, pt, pb, pm, stage, ratio in pile_run.pressure_table(run, R_AGG):
+    for s0, pt, pb, pm, stage, ratio in pile.pressure_table(run, R_AGG):
         if s0 <= 1.3:
             assert ratio == pytest.approx(1.0, rel=0.02), s0
     # (6/0.64) phi_str reaches 4 at phi_str = 4 * 0.64 / 6
     s = run.curve["phi"] / P.phi_agg
-    assert pile_run.first_crossing(s, run.curve["Z_str"], 4.0) == pytest.approx(0.64 * 4 / 6, abs=2e-3)
-    assert pile_run.rotation_drop(s, run.curve["V_rot"]) == pytest.approx(0.5, abs=0.01)
+    assert pile.first_crossing(s, run.curve["Z_str"], 4.0) == pytest.approx(0.64 * 4 / 6, abs=2e-3)
+    assert pile.rotation_drop(s, run.curve["V_rot"]) == pytest.approx(0.5, abs=0.01)
 
 
 def test_exp_squeeze_dynamic_pressure_falls_with_phi():
@@ -189,7 +190,8 @@ def test_stage1_table_gives_the_block_standard_error(tmp_path):
         assert abs(mean) < 0.02 * D
         assert se == pytest.approx(D / np.sqrt(5), rel=0.03)
         sel = np.abs(s - s0) <= 0.05 * s0
-        assert dyn == pytest.approx(np.mean(model.P_dyn(rows[sel, 3], run.v_wall()[sel])), rel=1e-9)
+        assert dyn == pytest.approx(np.mean(model.P_dyn(rows[sel, 3], pile.wall_speed(run)[sel])),
+                                    rel=1e-9)
         # P_S1 of the paper's law at 12 r, from its definition
         x = (s0 - P.phi_min) / (P.phi_max - s0)
         assert s1 == pytest.approx(model.P_mid(R_AGG, P) * x ** (1 + 1 / P.n), rel=1e-12)
@@ -215,9 +217,9 @@ def test_rotation_drop_is_not_placed_at_the_end_of_a_run():
     rotation_drop says so (nan) instead of giving the run's last phi_str."""
     s = np.linspace(0.2, 1.3, 2000)
     v = 10.0 ** (-np.tanh((s - 0.5) / 0.03))
-    assert pile_run.rotation_drop(s, v) == pytest.approx(0.5, abs=0.005)
+    assert pile.rotation_drop(s, v) == pytest.approx(0.5, abs=0.005)
     cut = s <= 0.45
-    assert np.isnan(pile_run.rotation_drop(s[cut], v[cut]))
+    assert np.isnan(pile.rotation_drop(s[cut], v[cut]))
 
 
 def test_a_run_stopped_in_stage_1_reports_what_it_has_not_reached(tmp_path):
@@ -306,12 +308,12 @@ def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path, r_agg_r, see
         c = run.curve
         h = c["L_z"] * c["phi"] / P.phi_agg / r_agg
         np.testing.assert_allclose(h, 200 / 144 * 4 * np.pi / 3, rtol=1e-4)
-        assert pile_run.thin_pile_warning(run, r_agg, P.phi_agg) is None
-        assert run.tau() == pytest.approx(float(tau), rel=1e-4)
+        assert pile.thin_pile_warning(run, r_agg, P.phi_agg) is None
+        assert pile.squeeze_tau(run) == pytest.approx(float(tau), rel=1e-4)
         assert c["phi"][-1] >= 0.64
         s = c["phi"] / P.phi_agg
         stage2 = (s >= 0.8) & (s <= 1.25)
-        mean = pile_run.wall_pressure(run)
+        mean = pile.wall_pressure(run)
         # each output swings by ~6% between the walls; their means agree
         # (no systematic difference: measured 0.4% and 0.002% at 12 r, 0.08% at 16 r)
         assert abs(np.mean((c["P_top"] - c["P_bottom"])[stage2])) < 0.02 * np.mean(mean[stage2])
@@ -338,10 +340,10 @@ def test_stage_2_of_the_reference_pile_does_not_depend_on_the_rate():
         press, dyn = [], []
         for run in (fast, slow):
             c = run.curve
-            sel = pile_run.rows_near(c["phi"] / P.phi_agg, s0)
+            sel = pile.rows_near(c["phi"] / P.phi_agg, s0)
             assert sel.sum() >= 20
-            press.append(np.mean(pile_run.wall_pressure(run)[sel]))
-            dyn.append(np.mean(model.P_dyn(c["phi"], run.v_wall())[sel]))
+            press.append(np.mean(pile.wall_pressure(run)[sel]))
+            dyn.append(np.mean(model.P_dyn(c["phi"], pile.wall_speed(run))[sel]))
         assert dyn[0] < 0.01 * press[0] and dyn[1] < 0.01 * press[1]
         assert abs(press[1] / press[0] - 1) < 0.15, (s0, press)
         assert dyn[1] / dyn[0] == pytest.approx(1 / 2.5 ** 2, rel=0.02)
@@ -352,7 +354,7 @@ def test_the_thin_pile_is_warned_about():
     the report's warning names the cause."""
     from conftest import ROOT
     run = pile_run.PileRun(os.path.join(ROOT, "examples", "pile-compression", "results"))
-    text = pile_run.thin_pile_warning(run, R_AGG, P.phi_agg)
+    text = pile.thin_pile_warning(run, R_AGG, P.phi_agg)
     assert text is not None and "2.33 r_agg high" in text and "--n-agg paper" in text
 
 
@@ -409,7 +411,7 @@ def test_pile_compare_against_known_curves(tmp_path, capsys):
     _, p_without = drawn.series["frictionless" + label]
     _, p_with = drawn.series["tangential wada" + label]
     np.testing.assert_allclose(p_with, 3 * p_without, rtol=1e-9)
-    np.testing.assert_allclose(p_without, pile_run.running_mean(rows[:, 3], rows[:, 4]), rtol=1e-9)
+    np.testing.assert_allclose(p_without, pile.running_mean(rows[:, 3], rows[:, 4]), rtol=1e-9)
     assert out.exists()
 
 
@@ -501,11 +503,11 @@ def test_committed_friction_pair_is_one_squeeze_and_redraws(tmp_path):
     runs = pile_compare.load(os.path.join(base, "none"), os.path.join(base, "wada"))
     for run in runs:
         assert run.curve["phi"][-1] >= 0.65
-        assert run.tau() == pytest.approx(2e-5, rel=1e-3)
+        assert pile.squeeze_tau(run) == pytest.approx(2e-5, rel=1e-3)
     lines = pile_compare.table(runs, 10 * P.r)
     assert not [l for l in lines if "not reached" in l]
     # the same pile: the same solid height in both runs, and the same dt
-    h = [run.solid_height(P.phi_agg) for run in runs]
+    h = [pile.measured_solid_height(run, P.phi_agg) for run in runs]
     assert h[0] == pytest.approx(h[1], rel=1e-9)
     dt = [np.median(np.diff(run.curve["time"]) / np.diff(run.curve["step"])) for run in runs]
     assert dt[0] == pytest.approx(1e-11, rel=1e-9) and dt[1] == pytest.approx(1e-11, rel=1e-9)

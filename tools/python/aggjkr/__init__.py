@@ -5,6 +5,7 @@ of Arakawa, Furuichi & Nishiura for hierarchical granular piles.
 Laid out by role:
   physics/  jkr, model, fit            the laws and the model, no files
   io/       readers, datafile, pile_run   what LAMMPS and aggjkr-build write
+  analysis/ pile                       numbers measured on what io read
   reports/  single_aggregate, friction, pile_report, pile_model,
             pile_compare, model_report, plots   figures and tables
   cli       python3 -m aggjkr COMMAND (each report registers its commands)

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
-"""What examples/pile-compression writes, read back and checked, and the
-numbers of the pile report (python3 -m aggjkr pile-report).
+"""What examples/pile-compression writes, read back and checked (the
+numbers measured on it are aggjkr.analysis.pile).
 
 Files of a run directory (all but compression.txt are optional for load(),
 pile-report needs them all):
@@ -26,14 +26,14 @@ import warnings
 
 import numpy as np
 
-from ..physics import model
 from .readers import FormatError, read_ave_time, read_ave_time_vector
 
 CURVE_COLUMNS = ("step", "time", "L_z", "phi", "P_top", "P_bottom", "Z_str", "delta_agg",
                  "V_tra", "V_rot", "V_ch", "Z", "Z_agg", "V_rot_rigid", "sigma_zz")
-# runs of the deck before it wrote the rigid-body rotation and the contact
-# stress have the first 13 columns; those two read as nan
-CURVE_COLUMNS_OLD = CURVE_COLUMNS[:13]
+# a compression.txt without the rigid-body rotation and the contact stress
+# (as in examples/pile-compression/results/) has the first 13 columns;
+# those two read as nan
+CURVE_COLUMNS_SHORT = CURVE_COLUMNS[:13]
 TOTALS_COLUMNS = ("step", "formed", "broken", "E_damp", "E_break", "W_top", "E_damp_wall",
                   "E_break_wall", "imbalance_after", "imbalance_before")
 ANGLE_COLUMNS = ("row", "theta1", "theta2", "fraction", "isotropic", "delta_grid", "cdf")
@@ -71,9 +71,9 @@ def _need(path):
 
 def read_curve(path):
     table = read_ave_time(_need(path))
-    if len(table) == len(CURVE_COLUMNS_OLD):
-        out = _positional(path, table, CURVE_COLUMNS_OLD)
-        for name in CURVE_COLUMNS[len(CURVE_COLUMNS_OLD):]:
+    if len(table) == len(CURVE_COLUMNS_SHORT):
+        out = _positional(path, table, CURVE_COLUMNS_SHORT)
+        for name in CURVE_COLUMNS[len(CURVE_COLUMNS_SHORT):]:
             out[name] = np.full(len(out["step"]), np.nan)
         return out
     return _positional(path, table, CURVE_COLUMNS)
@@ -239,15 +239,6 @@ class PileRun:
         k = int(np.argmin(np.abs(self.curve["step"] - step)))
         return self.curve[key][k]
 
-    def v_wall(self):
-        """Top-wall speed -dL_z/dt from the rows themselves (any squeeze)."""
-        return -np.gradient(self.curve["L_z"], self.curve["time"])
-
-    def solid_height(self, phi_agg):
-        """Height of the pile at phi_str = 1, L_z phi / phi_agg (metres): the
-        same at every row of a pile between walls (a check of the file)."""
-        return float(np.median(self.curve["L_z"] * self.curve["phi"] / phi_agg))
-
     def forces(self):
         """The aggregate-force measurements (read_forces), read once."""
         if not hasattr(self, "_forces"):
@@ -270,123 +261,3 @@ class PileRun:
                               "the box size")
         box = read_dump(path)[0][1]
         return float((box[0, 1] - box[0, 0]) * (box[1, 1] - box[1, 0]))
-
-    def tau(self):
-        """tau of an exp squeeze from L_z(t) (a straight line in log L_z)."""
-        return model.exp_squeeze_tau(self.curve["time"], self.curve["L_z"])
-
-
-# The paper's pile (200 aggregates, L_x = 12 r_agg) is 5.82 r_agg high at
-# phi_str = 1, about three aggregates deep. Below 5 r_agg (2.5 diameters) a
-# pile is one or two interleaved layers in stage 2, where the mean-field
-# P_S2 (contacts all round each aggregate) does not apply.
-THIN_PILE_HEIGHT = 5.0
-
-
-def thin_pile_warning(run, r_agg, phi_agg):
-    """A warning line when the pile is thinner than the paper's aspect, else None."""
-    h = run.solid_height(phi_agg) / r_agg
-    if h >= THIN_PILE_HEIGHT:
-        return None
-    return (f"warning: this pile is {h:.2f} r_agg high at phi_str = 1 ({h / 2:.2f} aggregate "
-            f"diameters; the paper's 200 aggregates in 12 r_agg: 5.82 r_agg). Below "
-            f"{THIN_PILE_HEIGHT:g} r_agg stage 2 is one or two layers of aggregates on the walls, "
-            "where the mean-field P_S2 does not apply; build piles with aggjkr-build pile "
-            "--n-agg paper (N_agg = 200/144 box^2)")
-
-
-def nearest(values, targets):
-    """Index of the entry of values nearest to each target (unique, ordered)."""
-    values = np.asarray(values)
-    idx = [int(np.argmin(np.abs(values - t))) for t in targets]
-    return sorted(set(idx))
-
-
-def running_mean(phi, values, rel=0.05):
-    """Mean of values over the rows whose phi lies within +-rel (relative)
-    of each row's: the wall pressures of a small pile swing by more than
-    their mean from one output to the next (few grain-wall contacts)."""
-    phi, values = np.asarray(phi, dtype=float), np.asarray(values, dtype=float)
-    order = np.argsort(phi)
-    ps, vs = phi[order], values[order]
-    csum = np.concatenate([[0.0], np.cumsum(vs)])
-    lo = np.searchsorted(ps, ps * (1 - rel), side="left")
-    hi = np.searchsorted(ps, ps * (1 + rel), side="right")
-    out = np.empty_like(vs)
-    out[order] = (csum[hi] - csum[lo]) / (hi - lo)
-    return out
-
-
-def wall_pressure(run):
-    """Row by row, the mean of the two walls' pressures, P_top and P_bottom:
-    the pressure every report averages."""
-    c = run.curve
-    return 0.5 * (c["P_top"] + c["P_bottom"])
-
-
-def mean_pressure(run):
-    """Running mean (+-5% in phi) of the mean of P_top and P_bottom."""
-    return running_mean(run.curve["phi"], wall_pressure(run))
-
-
-def rows_near(phi_str, s0, rel=0.05):
-    """The rows whose phi_str lies within +-rel (relative) of s0: the
-    window the reports average over at each phi_str."""
-    return np.abs(np.asarray(phi_str) - s0) <= rel * s0
-
-
-def pressure_table(run, r_agg, phi_str_points=(0.3, 0.45, 0.6, 0.8, 1.0, 1.2), params=None,
-                   rel=0.05):
-    """Rows (phi_str, P_top, P_bottom, P_model, stage, ratio): means over the
-    rows within +-rel of each phi_str, the model averaged over those same rows
-    (it is steep: near phi_str = 0.64 its value at the centre would differ
-    from its mean), ratio = mean of P_top and P_bottom over the model's."""
-    p = params or model.DEFAULT
-    phi = run.curve["phi"]
-    s = phi / p.phi_agg
-    rows = []
-    for s0 in phi_str_points:
-        sel = rows_near(s, s0, rel)
-        if not sel.any():
-            rows.append((s0, np.nan, np.nan, np.nan, 0, np.nan))
-            continue
-        pt = float(np.mean(run.curve["P_top"][sel]))
-        pb = float(np.mean(run.curve["P_bottom"][sel]))
-        P, stage = model.pressure(phi[sel], r_agg, p)
-        pm = float(np.mean(P))
-        stage0 = int(model.pressure(np.array([s0 * p.phi_agg]), r_agg, p)[1][0])
-        rows.append((s0, pt, pb, pm, stage0, 0.5 * (pt + pb) / pm if pm > 0 else np.nan))
-    return rows
-
-
-def first_crossing(x, y, level):
-    """First x where y (in x order) reaches level, interpolated; nan if never."""
-    x, y = np.asarray(x), np.asarray(y)
-    above = np.nonzero(y >= level)[0]
-    if not len(above):
-        return float("nan")
-    k = above[0]
-    if k == 0:
-        return float(x[0])
-    return float(x[k - 1] + (level - y[k - 1]) * (x[k] - x[k - 1]) / (y[k] - y[k - 1]))
-
-
-def rotation_drop(phi_str, V_rot, window=0.05, start=0.3):
-    """phi_str where V_rot,RMS falls fastest: the most negative slope of
-    log V_rot against phi_str after a running mean over +-window, looked for
-    above phi_str = start (below it the pile is still settling in); nan if
-    that is the last phi_str the rows resolve."""
-    s, v = np.asarray(phi_str), np.asarray(V_rot)
-    ok = (v > 0) & np.isfinite(v)
-    s, lv = s[ok], np.log(v[ok])
-    grid = np.linspace(max(start, s.min() + window), s.max() - window, 400)
-    if len(grid) < 3 or grid[0] >= grid[-1]:
-        return float("nan")
-    smooth = np.array([lv[np.abs(s - g) <= window].mean() for g in grid])
-    slope = np.gradient(smooth, grid)
-    k = int(np.argmin(slope))
-    # steepest at the end of the rows: the fall goes on past a run that
-    # stopped in it, so where it is steepest is not known
-    if k == len(grid) - 1:
-        return float("nan")
-    return float(grid[k])

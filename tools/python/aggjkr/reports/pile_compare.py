@@ -10,8 +10,9 @@ pile report.
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..io.pile_run import (PileRun, first_crossing, mean_pressure, rotation_drop, rows_near,
-                           wall_pressure)
+from ..analysis.pile import (first_crossing, mean_pressure, rotation_drop, rows_near,
+                             squeeze_tau, wall_pressure, wall_speed)
+from ..io.pile_run import PileRun
 from ..io.readers import FormatError
 from ..physics import model
 from . import plots
@@ -36,7 +37,7 @@ def load(without_dir, with_dir):
     """Both runs, read and checked: the same squeeze (tau and dt), else a
     comparison of friction would also compare rates."""
     runs = (PileRun(without_dir, require_all=False), PileRun(with_dir, require_all=False))
-    for what, get in (("tau", PileRun.tau), ("timestep", _timestep)):
+    for what, get in (("tau", squeeze_tau), ("timestep", _timestep)):
         a, b = get(runs[0]), get(runs[1])
         if not abs(a - b) <= SAME_SQUEEZE * abs(a):
             raise FormatError(f"the runs were squeezed differently: {what} {a:.4g} s in "
@@ -52,7 +53,7 @@ def _window_means(run, phi_str_points, rel=0.05):
     c = run.curve
     s = c["phi"] / model.DEFAULT.phi_agg
     P = wall_pressure(run)
-    P_dyn = model.P_dyn(c["phi"], run.v_wall())
+    P_dyn = model.P_dyn(c["phi"], wall_speed(run))
     out = {}
     for s0 in phi_str_points:
         sel = rows_near(s, s0, rel)
@@ -80,9 +81,9 @@ def load_rates(fast_dir, slow_dir):
     if not abs(_timestep(a) - _timestep(b)) <= SAME_SQUEEZE * _timestep(a):
         raise FormatError(f"the runs have different timesteps ({_timestep(a):.3g} and "
                           f"{_timestep(b):.3g} s): that would be a second difference")
-    if not b.tau() > (1 + SAME_SQUEEZE) * a.tau():
-        raise FormatError(f"--slow ({slow_dir}, tau = {b.tau():.4g} s) must be squeezed more "
-                          f"slowly than --fast ({fast_dir}, tau = {a.tau():.4g} s)")
+    if not squeeze_tau(b) > (1 + SAME_SQUEEZE) * squeeze_tau(a):
+        raise FormatError(f"--slow ({slow_dir}, tau = {squeeze_tau(b):.4g} s) must be squeezed "
+                          f"more slowly than --fast ({fast_dir}, tau = {squeeze_tau(a):.4g} s)")
     return runs
 
 
@@ -94,9 +95,9 @@ def rate_table(runs, r_agg, phi_str_points=RATE_PHI_STR_POINTS):
     p = model.DEFAULT
     fast, slow = runs
     a, b = (_window_means(run, phi_str_points) for run in runs)
-    lines = [f"r_agg = {r_agg / p.r:.0f} r, the same pile at tau = {fast.tau():.4g} s (fast) and "
-             f"{slow.tau():.4g} s (slow), dt = {_timestep(fast):.3g} s; means over the rows "
-             "within +-5% of each phi_str (P: of P_top and P_bottom)", "",
+    lines = [f"r_agg = {r_agg / p.r:.0f} r, the same pile at tau = {squeeze_tau(fast):.4g} s "
+             f"(fast) and {squeeze_tau(slow):.4g} s (slow), dt = {_timestep(fast):.3g} s; means "
+             "over the rows within +-5% of each phi_str (P: of P_top and P_bottom)", "",
              "| phi_str | P fast -> slow (Pa) | slow / fast | P_dyn fast, slow (Pa) | P_S1 (Pa) "
              "| P_S2, the paper's law (Pa) | <Z_str> | <delta_agg>/r |",
              "|---|---|---|---|---|---|---|---|"]
@@ -125,8 +126,9 @@ def table(runs, r_agg, phi_str_points=PHI_STR_POINTS, labels=FRICTION_LABELS):
     where <Z_str> reaches 4 and V_rot,RMS falls fastest in each."""
     p = model.DEFAULT
     a, b = (_window_means(run, phi_str_points) for run in runs)
-    lines = [f"r_agg = {r_agg / p.r:.0f} r, tau = {runs[0].tau():.4g} s and {runs[1].tau():.4g} s "
-             f"(from L_z(t)), dt = {_timestep(runs[0]):.3g} s and {_timestep(runs[1]):.3g} s; "
+    lines = [f"r_agg = {r_agg / p.r:.0f} r, tau = {squeeze_tau(runs[0]):.4g} s and "
+             f"{squeeze_tau(runs[1]):.4g} s (from L_z(t)), dt = {_timestep(runs[0]):.3g} s and "
+             f"{_timestep(runs[1]):.3g} s; "
              f"{labels[0]} -> {labels[1]}, means over the rows within +-5% of each phi_str "
              "(P: of P_top and P_bottom)", "",
              f"| phi_str | P (Pa) | {labels[1]} / {labels[0]} | model P at phi_str (Pa) | <Z_str> "
@@ -188,8 +190,8 @@ def figure(out, runs, r_agg, labels=FRICTION_LABELS):
     rot = rot[rot > 0]
     if len(rot):
         axes[1, 1].set_ylim(np.percentile(rot, 1) / 3, rot.max() * 3)
-    fig.suptitle(f"pile of r_agg = {r_agg / p.r:.0f} r aggregates, tau = {runs[0].tau():.3g} s: "
-                 f"{labels[0]} and {labels[1]}", fontsize=10)
+    fig.suptitle(f"pile of r_agg = {r_agg / p.r:.0f} r aggregates, tau = "
+                 f"{squeeze_tau(runs[0]):.3g} s: {labels[0]} and {labels[1]}", fontsize=10)
     return plots.finish(fig, out, dpi=110)
 
 
@@ -204,7 +206,7 @@ def _pile_rate(a):
     runs = load_rates(a.fast, a.slow)
     r_agg = a.r_agg * model.DEFAULT.r
     print("\n".join(rate_table(runs, r_agg)))
-    labels = tuple(f"tau = {run.tau():.3g} s" for run in runs)
+    labels = tuple(f"tau = {squeeze_tau(run):.3g} s" for run in runs)
     print(f"wrote {figure(a.out, runs, r_agg, labels=labels)}")
 
 

@@ -12,7 +12,7 @@ import os
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..io.pile_run import first_crossing, rows_near, wall_pressure
+from ..analysis.pile import first_crossing, rows_near, squeeze_tau, wall_pressure, wall_speed
 from ..physics import fit, model
 from . import plots, single_aggregate
 
@@ -87,7 +87,7 @@ def comparison(runs, law, params=None):
             meas.append(float(np.mean(wall_pressure(run)[sel])))
             own.append(float(np.mean(model.P_S2_of_structure(s, c["Z_str"][sel],
                                                              c["delta_agg"][sel], law.r_agg, p))))
-            dyn.append(float(np.mean(model.P_dyn(c["phi"][sel], run.v_wall()[sel], p))))
+            dyn.append(float(np.mean(model.P_dyn(c["phi"][sel], wall_speed(run)[sel], p))))
             s_all.append(s)
             phi_all.append(c["phi"][sel])
         if not meas:
@@ -171,7 +171,7 @@ def implied_constants(runs, law):
 def summary(runs, law):
     """Markdown lines: the force law, the table, crossings, <Z_str> = 4, c2, c3."""
     p = law.params
-    taus = ", ".join(f"{run.tau():.3g}" for run in runs)
+    taus = ", ".join(f"{squeeze_tau(run):.3g}" for run in runs)
     lines = [f"## The pile against the model ({len(runs)} run(s), r_agg = "
              f"{law.r_agg / p.r:g} r, tau = {taus} s)", "",
              f"Force law of the model: {law.describe()}.", "",
@@ -328,9 +328,9 @@ def fig_stages(path, runs, law):
         P = wall_pressure(run)
         ok = P > 0
         ax.plot(c["phi"][ok] / p.phi_agg, P[ok], ".", ms=2, alpha=0.5,
-                label=f"run, tau = {run.tau():.2g} s")
+                label=f"run, tau = {squeeze_tau(run):.2g} s")
     c = runs[0].curve
-    ax.plot(c["phi"] / p.phi_agg, model.P_dyn(c["phi"], runs[0].v_wall(), p), color="0.6",
+    ax.plot(c["phi"] / p.phi_agg, model.P_dyn(c["phi"], wall_speed(runs[0]), p), color="0.6",
             lw=0.8, label="P_dyn of the first run's squeeze")
     s = np.linspace(p.phi_min + 1e-3, 1.4, 800)
     P, _ = model.pressure(s * p.phi_agg, law.r_agg, p)

@@ -17,9 +17,10 @@ import numpy as np
 from matplotlib.collections import PatchCollection
 from matplotlib.patches import Circle
 
-from ..io.pile_run import (PileRun, first_crossing, mean_pressure, nearest,
-                           pressure_table, read_snapshot, rotation_drop, rows_near,
-                           thin_pile_warning, wall_pressure)
+from ..analysis.pile import (first_crossing, mean_pressure, measured_solid_height, nearest,
+                             pressure_table, rotation_drop, rows_near, squeeze_tau,
+                             thin_pile_warning, wall_pressure, wall_speed)
+from ..io.pile_run import PileRun, read_snapshot
 from ..physics import model
 from . import pile_model, plots
 from .text import found
@@ -51,7 +52,7 @@ def fig_pressure(run, r_agg, p, path):
     ax.plot(phi, mean_pressure(run), "C4-", lw=1.2, label=r"mean of both, $\pm$5% in $\phi$")
     # P_dyn = 1/2 rho phi v_wall^2 with the speed the wall actually had:
     # for an exp squeeze v_wall = L_z / tau and this falls as 1/phi
-    pdyn = model.P_dyn(phi, run.v_wall(), p)
+    pdyn = model.P_dyn(phi, wall_speed(run), p)
     ax.fill_between(phi, 1e-3, pdyn, color="0.85")
     ax.plot(phi, pdyn, color="0.6", lw=0.8, label=r"$P_{\rm dyn}$ of this squeeze")
     ax.set_yscale("log")
@@ -61,7 +62,7 @@ def fig_pressure(run, r_agg, p, path):
     ax.set_xlabel(r"filling factor $\phi$")
     ax.set_ylabel("pressure (Pa)")
     ax.legend(fontsize=7, loc="upper left")
-    ax.set_title(f"r_agg = {r_agg / p.r:.0f} r, tau = {run.tau():.3g} s")
+    ax.set_title(f"r_agg = {r_agg / p.r:.0f} r, tau = {squeeze_tau(run):.3g} s")
     return _save(fig, path)
 
 
@@ -267,7 +268,7 @@ def stage1_table(run, r_agg, p, phi_str_points=STAGE1_PHI_STR, blocks=STAGE1_BLO
     c = run.curve
     s = c["phi"] / p.phi_agg
     P = wall_pressure(run)
-    P_dyn = model.P_dyn(c["phi"], run.v_wall(), p)
+    P_dyn = model.P_dyn(c["phi"], wall_speed(run), p)
     out = []
     for s0 in phi_str_points:
         sel = rows_near(s, s0, STAGE1_WINDOW)
@@ -305,10 +306,10 @@ def summary(run, r_agg, p):
     c = run.curve
     s = c["phi"] / p.phi_agg
     lines = [f"{os.path.basename(os.path.normpath(run.directory))}: "
-             f"r_agg = {r_agg / p.r:.0f} r, tau = {run.tau():.4g} s (from L_z(t)), "
+             f"r_agg = {r_agg / p.r:.0f} r, tau = {squeeze_tau(run):.4g} s (from L_z(t)), "
              f"phi {c['phi'][0]:.4f} -> {c['phi'][-1]:.4f}, {int(c['step'][-1])} steps, "
              f"t = {c['time'][-1]:.4g} s, solid height at phi_str = 1: "
-             f"{run.solid_height(p.phi_agg) / r_agg:.3f} r_agg", ""]
+             f"{measured_solid_height(run, p.phi_agg) / r_agg:.3f} r_agg", ""]
     thin = thin_pile_warning(run, r_agg, p.phi_agg)
     if thin:
         lines += [f"**{thin}**", ""]
@@ -327,7 +328,7 @@ def summary(run, r_agg, p):
               f"(the paper's law (6/0.64) phi_str gives 0.427)",
               f"V_rot,RMS falls fastest at phi_str = {found(rotation_drop(s, c['V_rot']))} "
               "(paper: 0.55 at 32 r, 0.48 at 64 r)"]
-    pdyn = model.P_dyn(c["phi"], run.v_wall(), p)
+    pdyn = model.P_dyn(c["phi"], wall_speed(run), p)
     P = mean_pressure(run)
     above = s >= 0.3
     over = above & (pdyn > 0.1 * P)

@@ -14,6 +14,7 @@ import os
 import matplotlib.pyplot as plt
 import numpy as np
 
+from ..analysis.pile import squeeze_tau
 from ..io.pile_run import PileRun
 from ..physics import model
 from . import pile_model, plots, single_aggregate
@@ -33,7 +34,7 @@ def per_run(run, law):
                 c2_own=c.get("c2_own", np.nan),
                 bins={k: bins.get(k, np.nan) for k in BINS},
                 P={s0: rows[s0].get("P", np.nan) if s0 in rows else np.nan for s0 in PHI_STR},
-                tau=run.tau())
+                tau=squeeze_tau(run))
 
 
 def power_fit(r, c2, sd):
