@@ -637,3 +637,15 @@ def test_friction_rate_puts_one_seed_at_two_taus_side_by_side(tmp_path):
     text = friction.rate_table(friction.rate_pairs([str(slow / "r16-s2.csv")],
                                                    [str(fast / "r16-s2.csv")]))
     assert f"| 10 at {d_slow * 1e6:.3f} vs none |" in text
+
+
+def test_plotted_figures_keep_their_own_series_and_titles():
+    """Each figure's .series and .titles are its own: filling one figure's
+    leaves the next figure's empty."""
+    first = plots.Plotted("first.png", {"a": ([0.0], [1.0])}, ["first"])
+    first.series["b"] = ([1.0], [2.0])
+    first.titles.append("panel")
+    second = plots.Plotted("second.png")
+    assert second.series == {} and second.titles == []
+    assert second == "second.png" and sorted(first.series) == ["a", "b"]
+

@@ -401,8 +401,9 @@ def report(directory, r_agg_r, outdir, params=None, seeds=(), single=()):
             dest = os.path.join(outdir, name)
             shutil.move(os.path.join(scratch, name), dest)
             key = os.path.splitext(name)[0]
-            written[key] = plots.Plotted(dest)
-            written[key].series = drawn[key].series if key in drawn else {}
+            shown = drawn.get(key)
+            written[key] = (plots.Plotted(dest, shown.series, shown.titles) if shown is not None
+                            else plots.Plotted(dest))
         return written
     finally:
         shutil.rmtree(scratch, ignore_errors=True)

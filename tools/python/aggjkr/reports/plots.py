@@ -10,9 +10,13 @@ class Plotted(str):
     """The path of a written figure; .series maps the label of each curve
     drawn (lines and markers) to its (x, y) data, and .titles lists the
     figure's and the panels' titles, so that tests and users can check what
-    a figure shows."""
-    series = {}
-    titles = []
+    a figure shows. Each figure's own: a copy of what is given."""
+
+    def __new__(cls, path, series=None, titles=None):
+        self = super().__new__(cls, path)
+        self.series = dict(series or {})
+        self.titles = list(titles or [])
+        return self
 
 
 def finish(fig, out, dpi=120):
@@ -32,10 +36,7 @@ def finish(fig, out, dpi=120):
     fig.tight_layout()
     fig.savefig(out, dpi=dpi)
     plt.close(fig)
-    path = Plotted(out)
-    path.series = series
-    path.titles = titles
-    return path
+    return Plotted(out, series, titles)
 
 
 def _nonempty(name, *arrays):

@@ -153,9 +153,7 @@ def report(groups, singles, outdir, params=None):
     png = os.path.join(outdir, "size_trend.png")
     fig.savefig(png, dpi=120)
     plt.close(fig)
-    out = plots.Plotted(png)
-    out.series = series
-    return {"summary": os.path.join(outdir, "summary.md"), "figure": out}
+    return {"summary": os.path.join(outdir, "summary.md"), "figure": plots.Plotted(png, series)}
 
 
 def _size_trend(a):
