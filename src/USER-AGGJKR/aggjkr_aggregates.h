@@ -2,9 +2,12 @@
    SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
    USER-AGGJKR: centres of mass and velocities of aggregates (chunks of a
    compute chunk/atom, normally 'molecule'), with positions unwrapped by
-   image flags so an aggregate spanning a periodic boundary stays whole.
-   The same sums as compute com/chunk and vcm/chunk, shared by the
-   package's aggregate computes.
+   image flags so an aggregate spanning a periodic boundary stays whole,
+   for the package's aggregate computes. The sums of compute com/chunk and
+   vcm/chunk, not those computes: one pass and one reduction give masses,
+   centres and velocities together with the check that every grain is in
+   an aggregate (com/chunk skips such grains silently), where the computes
+   would take two internal computes per aggregate compute and a third pass.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_AGGJKR_AGGREGATES_H
@@ -26,8 +29,7 @@ class AggregateCentres : protected Pointers {
 
   int nchunk;
   std::vector<double> mass;       // per aggregate
-  std::vector<double> com, vcm;   // per aggregate, 3 values each (com unwrapped)
-  std::vector<double> count;      // grains per aggregate
+  std::vector<double> com, vcm;   // per aggregate, 3 values each (com in the box)
   int *ichunk;                    // per local atom: 1..nchunk, 0 if not in one
 
  private:
@@ -42,14 +44,6 @@ class AggregateCentres : protected Pointers {
    fix may have it while the one holding mol does not). Collective; call
    when the ghosts are current (in a compute, not in init()). */
 void check_ghost_molecules(class LAMMPS *lmp, const std::string &who);
-
-/* Stops with an error naming 'who' unless the pair's neighbor list and
-   contact flags exist, i.e. a force evaluation has run. Collective: a rank
-   that owns no grains (a pile on the lower half of a box split in z) has
-   no per-grain flags and is fine, and a rank-local error->all would leave
-   the other ranks waiting in their next collective call for ever. */
-void check_contact_flags(class LAMMPS *lmp, class NeighList *list, class FixNeighHistory *hist,
-                         const std::string &who);
 
 }    // namespace LAMMPS_NS
 
