@@ -75,17 +75,21 @@ inline std::string material_problem(const Material &m)
 inline std::string contact_problem(const Contact &c, double Rstar, double max_overlap,
                                    double roll_crit)
 {
+  const bool small_contact = c.a0 <= Rstar;
+  const bool in_range =
+      max_overlap <= MAX_REDUCED_COMPRESSION * c.delta0 && c.Fc > 0.0 && std::isfinite(c.Fc);
+  const bool rolls_within = !(roll_crit > 0.0) || roll_crit <= Rstar;
+  if (small_contact && in_range && rolls_within) return "";    // the common case, cheap
   std::ostringstream why;
   why.precision(4);
-  if (!(c.a0 <= Rstar))
+  if (!small_contact)
     why << "contact radius a0 = " << c.a0 << " > reduced radius R* = " << Rstar
         << " (JKR needs a << R): E is too small or gamma too large";
-  else if (!(max_overlap <= MAX_REDUCED_COMPRESSION * c.delta0 && c.Fc > 0.0 &&
-             std::isfinite(c.Fc)))
+  else if (!in_range)
     why << "delta0 = " << c.delta0 << " is out of the contact law's range (an overlap of "
         << max_overlap << " would be more than " << MAX_REDUCED_COMPRESSION
         << " delta0, where its closed form ends): E is too large or gamma too small";
-  else if (roll_crit > 0.0 && !(roll_crit <= Rstar))
+  else
     why << "xi_r_crit = " << roll_crit << " > reduced radius R* = " << Rstar
         << " (the critical rolling displacement of ice: 8e-10 m)";
   return why.str();

@@ -139,7 +139,15 @@ double GranSubModNormalAggJKR::pulloff_distance(double radi, double radj)
   if (radi < 0.0 || radj < 0.0 || (radi == 0.0 && radj == 0.0)) return 0.0;
   const double reff = (radi == 0.0 || radj == 0.0) ? radi + radj
                                                    : AggJKR::reduced_radius(radi, radj);
-  return -AggJKR::make_contact(reff, estar, gamma, 0.0).delta_c;
+  const AggJKR::Contact contact = AggJKR::make_contact(reff, estar, gamma, 0.0);
+  // the law's range for these grains (aggjkr_material.h), as pair aggjkr
+  // checks it: pair granular asks here in init_one on every rank, fix
+  // wall/gran/region per grain on its owner, hence error->one
+  const std::string why = AggJKR::contact_problem(contact, reff, radi + radj, 0.0);
+  if (!why.empty())
+    error->one(FLERR, "Granular normal model aggjkr: {}, for grains of radii {:.4g} and {:.4g}",
+               why, radi, radj);
+  return -contact.delta_c;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -106,8 +106,7 @@ def mutate(tokens, rng, first, names=None):
         del t[k]
         # the parser then reads the next token in its place, or misses one
         after = t[k:k + 2]
-        later = [w for j in names if j >= k for w in names[j]] if names else []
-        return t, [named, tokens[k]] + after + words + later
+        return t, [named, tokens[k]] + after + words
     t.insert(k + 1, rng.choice(BAD + ["extra"]))
     # a value too many: the parser may stumble on the one it displaced
     return t, [named, tokens[k], t[k + 1]] + t[k + 2:k + 3] + spelled(t[k + 1])
@@ -204,7 +203,9 @@ def classify(rc, out, needs, timed_out):
     errors = [l for l in out.splitlines() if l.startswith("ERROR") or "error:" in l]
     if errors:
         last = errors[-1].lower()
-        if not needs or any(n and n.lower() in last for n in needs):
+        # a name counts as a word of its own ('nu' is not in 'number')
+        if not needs or any(n and re.search(r"(?<![a-z0-9_])" + re.escape(n.lower()) +
+                                            r"(?![a-z0-9_])", last) for n in needs):
             return "error-named"
         return "error"
     if rc != 0:

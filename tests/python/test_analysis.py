@@ -312,6 +312,10 @@ def test_plateau_first_fit_recovers_a_ringing_law_and_holds_still():
         ks.append(res.values["k_agg"])
     assert abs(ks[0] / ks[1] - 1) < 0.03
     assert fit.fit_plateau_first(d, 2.5 * np.clip(d - 0.15e-6, 0, None), R) is None
+    # a softer aggregate, yielding at 0.95 um, past the window's start (0.81
+    # um): its rising rows would pull F_max down, so there is no plateau
+    soft = model.aggregate_force(d, R, k=2.5 / 1.6, Fmax=1.25e-6)
+    assert fit.fit_plateau_first(d, soft, R) is None
 
 
 def test_cli(tmp_path):

@@ -425,6 +425,12 @@ pair_coeff * * {coeff}
      "needs 'damping aggjkr C_D'"),
     ("hertz/material 7e9 0.5 0.25 damping aggjkr 0.7 tangential linear_nohistory 0 0",
      "needs the normal model aggjkr"),
+    # valid materials outside the law's range for 0.1 um grains (as pair
+    # aggjkr refuses them): NaN from the first step, a cutoff of 1 cm
+    ("aggjkr 1e300 0.25 0.1 damping aggjkr 0.7 tangential linear_nohistory 0 0\nrun 0",
+     "delta0 = "),
+    ("aggjkr 0.25 0.25 0.1 damping aggjkr 0.7 tangential linear_nohistory 0 0\nrun 0",
+     "contact radius a0 = "),
 ])
 def test_bad_coefficients(coeff, needle):
     lmp = new_lammps()

@@ -577,8 +577,9 @@ def test_divergent_damping_is_refused_only_for_runs_that_take_steps(tmp_path):
 
 def test_rerun_gives_the_runs_forces(tmp_path):
     """rerun skips Pair::setup(): the force loop must still find its one-type
-    fast path and must not continue a kept step. Without damping the forces
-    depend on positions only, so rerunning a run's dump gives its forces."""
+    fast path. Without damping the forces depend on positions only, so
+    rerunning a run's dump gives its forces (blind to which velocities a
+    rerun uses: that needs damping)."""
     run = grain_box(grains=((0, 0, 0), (1.99e-7, 0, 0), (0, 1.99e-7, 0))) + f"""
 pair_style aggjkr
 pair_coeff 1 1 7e9 0.25 0.1 0

@@ -189,16 +189,16 @@ TEST(JKRLaw, ContactRadiusAgainstNewtonSolution)
 TEST(JKRLaw, ClosedFormToItsRangeEnd)
 {
   // deep compression up to MAX_REDUCED_COMPRESSION, the limit that
-  // contact_problem() imposes: the root solves 3y^4 - 2y = s to round-off
-  // (residual in long double); past the float estimate's overflow it fails,
-  // which is why the limit exists
+  // contact_problem() imposes: y = sqrt(a/a0) against Newton's method on
+  // 3y^4 - 2y - s = 0 in long double, from s^(1/4) (an independent root)
   double worst = 0.0;
   for (double s = 100.0; s <= MAX_REDUCED_COMPRESSION; s *= 1.37) {
-    const long double y = contact_radius_root(s);
-    worst = std::fmax(worst, (double) std::fabs((3 * y * y * y * y - 2 * y - s) / s));
+    long double ref = std::pow((long double) s / 3, 0.25L);
+    for (int it = 0; it < 50; it++)
+      ref -= (3 * ref * ref * ref * ref - 2 * ref - s) / (12 * ref * ref * ref - 2);
+    worst = std::fmax(worst, (double) std::fabs((contact_radius_root(s) - ref) / ref));
   }
-  EXPECT_LT(worst, 2e-15);
-  EXPECT_FALSE(std::isfinite(contact_radius_root(1e30)));
+  EXPECT_LT(worst, 1e-15);
 }
 
 TEST(JKRLaw, RangeOfGrainSizes)

@@ -85,8 +85,9 @@ def fit_plateau_first(delta_wall, force, r_agg, params=None, resamples=200, seed
     the residuals (blocks as long as their correlation, fixed seed), which
     counts the ringing as the noise it is; curve_fit's would treat each row
     as independent. Where the data have fewer than 10 rows beyond the
-    window's start, or rise there at over a quarter of k, there is no
-    plateau: None."""
+    window's start, or rise there at over a quarter of k, or whose fitted
+    yield point F_max / k + delta_off lies past the window's start, there
+    is no plateau there: None."""
     p = params or model.DEFAULT
     d_off = p.delta_off_r * p.r
     x, y = _check(delta_wall, force, 4)
@@ -102,7 +103,9 @@ def fit_plateau_first(delta_wall, force, r_agg, params=None, resamples=200, seed
     if plateau.sum() < 10:
         return None
     k, Fmax, g = two_steps(y)
-    if np.polyfit(x[plateau], y[plateau], 1)[0] > 0.25 * k:
+    # a plateau that starts past the window's start (a softer aggregate
+    # than the paper's law) would mix rising rows into F_max
+    if np.polyfit(x[plateau], y[plateau], 1)[0] > 0.25 * k or Fmax / k + d_off > start:
         return None
     residual = y - g(x, k)
     centred = residual - residual.mean()
