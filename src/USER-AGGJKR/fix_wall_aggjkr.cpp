@@ -609,9 +609,11 @@ void FixWallAggJKR::apply_walls(bool step_taken)
   const double vtop = top_velocity(t);
   if (ztop <= zlo)
     error->all(FLERR,
-               "Fix wall/aggjkr: the top wall reached the bottom wall at step {}; stop the "
-               "run earlier or lower the speed",
-               update->ntimestep);
+               "Fix wall/aggjkr: the top wall reached the bottom wall at step {} ({}); stop the "
+               "run earlier or squeeze more slowly",
+               update->ntimestep,
+               squeeze == EXPONENTIAL ? fmt::format("squeeze exp {}: the gap underflows", tau)
+                                      : fmt::format("squeeze velocity {}", speed));
 
   // the springs move at the steps of a run, not at its setup
   advancing = step_taken;
