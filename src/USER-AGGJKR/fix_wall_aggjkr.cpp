@@ -291,29 +291,35 @@ void FixWallAggJKR::check_contact_range()
 {
   tagint outside = 0;    // the largest ID of a grain outside the range
   int outside_i = -1;
-  std::string why;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit) || !type_has_wall[atom->type[i]]) continue;
     const double r = atom->radius[i];
-    const std::string problem = AggJKR::contact_problem(
-        wall_contact(atom->type[i], r), r, r,
-        frictional ? type_wall[atom->type[i]].roll_crit : 0.0);
-    if (!problem.empty() && atom->tag[i] > outside) {
+    if (atom->tag[i] > outside &&
+        !AggJKR::contact_problem(wall_contact(atom->type[i], r), r, r,
+                                 frictional ? type_wall[atom->type[i]].roll_crit : 0.0)
+             .empty()) {
       outside = atom->tag[i];
       outside_i = i;
-      why = problem;
     }
   }
   tagint outside_all = 0;
   MPI_Allreduce(&outside, &outside_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
   if (!outside_all) return;
-  // the grain's owner words the message; the others wait for it there
-  if (outside == outside_all)
-    error->one(FLERR,
-               "Fix wall/aggjkr {}: {}, for atom {} (type {}, radius {:.4g}) at a wall. Check "
-               "the materials' units and the grains' diameters",
-               id, why, outside, atom->type[outside_i], atom->radius[outside_i]);
-  MPI_Barrier(world);
+  // the owner's grain to every rank (as check_grains_inside does), so that
+  // all ranks word the same message and stop together
+  int me_bad = outside == outside_all ? comm->me : comm->nprocs, who = 0;
+  MPI_Allreduce(&me_bad, &who, 1, MPI_INT, MPI_MIN, world);
+  double grain[2] = {0.0, 0.0};
+  if (comm->me == who) grain[0] = atom->type[outside_i], grain[1] = atom->radius[outside_i];
+  MPI_Bcast(grain, 2, MPI_DOUBLE, who, world);
+  const int type = (int) grain[0];
+  const double r = grain[1];
+  const std::string why = AggJKR::contact_problem(
+      wall_contact(type, r), r, r, frictional ? type_wall[type].roll_crit : 0.0);
+  error->all(FLERR,
+             "Fix wall/aggjkr {}: {}, for atom {} (type {}, radius {:.4g}) at a wall. Check the "
+             "materials' units and the grains' diameters",
+             id, why, outside_all, type, r);
 }
 
 /* ---------------------------------------------------------------------- */
