@@ -27,7 +27,7 @@ static int cores_of_this_process()
   return (int) std::thread::hardware_concurrency();
 }
 
-void LAMMPS_NS::check_threads_and_cores(LAMMPS *lmp, const std::string &who,
+void LAMMPS_NS::aggjkr_check_threads_and_cores(LAMMPS *lmp, const std::string &who,
                                         const std::string &keyword, bool strict)
 {
   Comm *comm = lmp->comm;

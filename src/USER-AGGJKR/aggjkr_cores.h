@@ -18,7 +18,7 @@ namespace LAMMPS_NS {
    above the node's online cores is an error. 'who' opens the messages
    (e.g. "Pair aggjkr"), 'keyword' names the setting that makes it strict
    (e.g. "check_cores yes"). Collective. */
-void check_threads_and_cores(class LAMMPS *lmp, const std::string &who,
+void aggjkr_check_threads_and_cores(class LAMMPS *lmp, const std::string &who,
                              const std::string &keyword, bool strict);
 
 }    // namespace LAMMPS_NS

@@ -23,6 +23,7 @@
 #include "lammps.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "pair_aggjkr.h"
 #include "update.h"
 #include "utils.h"
@@ -159,6 +160,7 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
   for (double &t : totals) t = 0.0;
   reduced = false;
   checked_start = false;
+  adapting = inserting = false;
 
   // room for the springs when the walls will have friction: the keyword
   // says so, or pair aggjkr is defined (as decks do first) with it. The
@@ -250,6 +252,13 @@ void FixWallAggJKR::init()
                    "xi_r_crit of atom type {}: the sixth column of the material file or "
                    "pair_coeff's fifth value",
                    t);
+  }
+  adapting = inserting = false;
+  for (int ifix = 0; ifix < modify->nfix; ifix++) {
+    const Fix *fix = modify->fix[ifix];
+    if (utils::strmatch(fix->style, "^adapt")) adapting = true;
+    if (utils::strmatch(fix->style, "^pour") || utils::strmatch(fix->style, "^deposit"))
+      inserting = true;
   }
   // each type's wall constants, once per run rather than per contact
   type_wall.assign(atom->ntypes + 1, AggJKR::ContactMaterial{});
@@ -605,6 +614,7 @@ void FixWallAggJKR::post_force(int /*vflag*/)
 {
   // a step of the run: the grains moved on by dt, and so does the wall
   elapsed_time += update->dt;
+  if (adapting || (inserting && neighbor->ago == 0)) check_contact_range();
   apply_walls(true);
 }
 

@@ -126,6 +126,9 @@ class FixWallAggJKR : public Fix {
   bool reduced;
   double global[NVECTOR];
   bool checked_start;
+  // fix adapt resizes grains at any step, fix pour and fix deposit insert
+  // them at a reneighboring: their wall contacts are checked then
+  bool adapting, inserting;
 
   // one evaluation's sums over grains: forces on the walls, contact energy,
   // contacts, damping power, energy lost at breaks

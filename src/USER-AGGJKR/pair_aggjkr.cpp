@@ -105,7 +105,7 @@ PairAggJKR::PairAggJKR(LAMMPS *lmp) : Pair(lmp)
   restart_tangential = -1;
   history_values = 0;
   type_rmin = type_rmax = type_mmin = nullptr;
-  adapting = false;
+  adapting = inserting = false;
   batch = new ContactBatch;
   velocities_every_step = false;
 
@@ -215,7 +215,7 @@ void PairAggJKR::init_style()
   for (int ic = 0; ic < modify->ncompute; ic++)
     for (const char *style : {"^pair/local", "^group/group", "^stress/mop"})
       if (utils::strmatch(modify->compute[ic]->style, style)) velocities_every_step = true;
-  check_threads_and_cores(lmp, "Pair aggjkr", "check_cores yes", check_cores);
+  aggjkr_check_threads_and_cores(lmp, "Pair aggjkr", "check_cores yes", check_cores);
 #if !AGGJKR_MODERN_LAMMPS
   // 29Sep2021's fix NEIGH_HISTORY clears the special bits of the neighbor
   // list, so a bonded pair that special_bonds keeps in the list (lj 0 but
@@ -327,12 +327,13 @@ void PairAggJKR::init_style()
   radius_varies.assign(ntypes + 1, 0);
   style_pair.assign((size_t) (ntypes + 1) * (ntypes + 1), 0);
   uniform_type = -1;    // found at the first force evaluation
-  adapting = false;
+  adapting = inserting = false;
   for (int ifix = 0; ifix < modify->nfix; ifix++) {
     Fix *fix = modify->fix[ifix];
     if (utils::strmatch(fix->style, "^adapt")) adapting = true;
     if (!utils::strmatch(fix->style, "^pour") && !utils::strmatch(fix->style, "^deposit"))
       continue;
+    inserting = true;
     for (int t = 1; t <= ntypes; t++) {
       int itype = t;
       const auto *rad = static_cast<double *>(fix->extract("radius", itype));
@@ -422,7 +423,11 @@ double PairAggJKR::init_one(int i, int j)
     // both types are alike, and (delta0 grows with R*) the break distance
     const Contact c = pair_contact(i, j, type_rmax[i], type_rmax[j]);
     fixed_contact[i][j] = fixed_contact[j][i] = c;
-    check_contact_range(i, j);
+    // a type with no grains yet has only the radius fix pour will insert
+    const double rmin[2] = {type_rmin[i] < BIG ? type_rmin[i] : type_rmax[i],
+                            type_rmin[j] < BIG ? type_rmin[j] : type_rmax[j]};
+    const double rmax[2] = {type_rmax[i], type_rmax[j]};
+    check_contact_range(i, j, rmin, rmax);
     cut = type_rmax[i] + type_rmax[j] - c.delta_c;
     if (frictional()) {
       if (roll_crit_ij[i][j] <= 0.0)
@@ -440,29 +445,57 @@ double PairAggJKR::init_one(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   the law's range at both ends of the grains' sizes: a0/R* is largest for
-   the smallest grains, the overlap in units of delta0 for the largest.
+   the law's range for grains of types i and j with radii from rmin[0] to
+   rmax[0] and from rmin[1] to rmax[1]: a0/R* is largest for the smallest
+   grains, the overlap in units of delta0 (which grows as R*^(1/3)) for a
+   large grain on a small one, so all four pairings of the extremes.
    Before the neighbor lists are built: a cutoff past the grains (E too
    small) would hang the run in LAMMPS's binning and communication
 ------------------------------------------------------------------------- */
 
-void PairAggJKR::check_contact_range(int i, int j)
+void PairAggJKR::check_contact_range(int i, int j, const double *rmin, const double *rmax)
 {
-  // a type with no grains yet has only the radius fix pour will insert
-  auto smallest = [this](int t) { return type_rmin[t] < BIG ? type_rmin[t] : type_rmax[t]; };
-  const double radii[2][2] = {{smallest(i), smallest(j)}, {type_rmax[i], type_rmax[j]}};
-  for (const auto &r : radii) {
-    const double rstar = AggJKR::reduced_radius(r[0], r[1]);
-    const std::string why =
-        AggJKR::contact_problem(pair_contact(i, j, r[0], r[1]), rstar, r[0] + r[1],
-                                frictional() ? roll_crit_ij[i][j] : 0.0);
-    if (!why.empty())
-      error->all(FLERR,
-                 "Pair aggjkr: {}, for grains of types {} {} with radii {:.4g} and {:.4g}. "
-                 "Check the material's units (the file's UNITS tag, or SI) and the grains' "
-                 "diameters",
-                 why, i, j, r[0], r[1]);
+  for (const double ri : {rmin[0], rmax[0]})
+    for (const double rj : {rmin[1], rmax[1]}) {
+      const double rstar = AggJKR::reduced_radius(ri, rj);
+      const std::string why =
+          AggJKR::contact_problem(pair_contact(i, j, ri, rj), rstar, ri + rj,
+                                  frictional() ? roll_crit_ij[i][j] : 0.0);
+      if (!why.empty())
+        error->all(FLERR,
+                   "Pair aggjkr: {}, for grains of types {} {} with radii {:.4g} and {:.4g}. "
+                   "Check the material's units (the file's UNITS tag, or SI) and the grains' "
+                   "diameters",
+                   why, i, j, ri, rj);
+    }
+}
+
+/* ----------------------------------------------------------------------
+   grains that fix adapt resized (any step) or fix pour or fix deposit
+   inserted (at a reneighboring) may lie outside the sizes init_one()
+   checked: the law's range for the radii present now
+------------------------------------------------------------------------- */
+
+void PairAggJKR::check_changed_radii()
+{
+  if (!adapting && !(inserting && neighbor->ago == 0)) return;
+  if (adapting) check_radii_within_cutoff();
+  const int ntypes = atom->ntypes;
+  // per type the smallest radius and the largest one negated: one MIN reduction
+  std::vector<double> local(2 * (ntypes + 1), BIG), all(2 * (ntypes + 1));
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = atom->type[i];
+    local[2 * t] = MIN(local[2 * t], atom->radius[i]);
+    local[2 * t + 1] = MIN(local[2 * t + 1], -atom->radius[i]);
   }
+  MPI_Allreduce(local.data(), all.data(), 2 * (ntypes + 1), MPI_DOUBLE, MPI_MIN, world);
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      if (!style_pair[i * (ntypes + 1) + j] || all[2 * i] == BIG || all[2 * j] == BIG) continue;
+      const double rmin[2] = {all[2 * i], all[2 * j]};
+      const double rmax[2] = {-all[2 * i + 1], -all[2 * j + 1]};
+      check_contact_range(i, j, rmin, rmax);
+    }
 }
 
 /* ----------------------------------------------------------------------
@@ -545,8 +578,7 @@ void PairAggJKR::check_timestep()
 void PairAggJKR::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  // fix adapt may grow grains past the radius the neighbor cutoff was built for
-  if (adapting) check_radii_within_cutoff();
+  check_changed_radii();
   const bool continuing = begin_forces();
   Tally tally;
   contact_loop(0, list->inum, atom->f, atom->torque, *batch, eflag, tally, nullptr);

@@ -176,6 +176,7 @@ class PairAggJKR : public Pair {
   // style (under pair_style hybrid not every pair is this style's)
   std::vector<char> style_pair;
   bool adapting;                     // a fix adapt exists
+  bool inserting;                    // a fix pour or fix deposit exists
   std::string id_history, id_stats;  // IDs of the internal fixes
 
   void allocate();
@@ -190,8 +191,9 @@ class PairAggJKR : public Pair {
   AggJKR::Tangential tangential_of(int, int, const AggJKR::Contact &, double, double) const;
   void check_friction_setup();
   void check_timestep();
-  void check_contact_range(int, int);
+  void check_contact_range(int, int, const double *rmin, const double *rmax);
   void find_uniform_type();
+  void check_changed_radii();
   void check_radii_within_cutoff();
   void check_overlaps();
   int find_touch(int, int) const;

@@ -39,7 +39,7 @@ PairAggJKROMP::~PairAggJKROMP() = default;
 void PairAggJKROMP::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (adapting) check_radii_within_cutoff();
+  check_changed_radii();
   const bool continuing = begin_forces();
 
   const int nall = atom->nlocal + atom->nghost;

@@ -138,6 +138,52 @@ run 2
 """, "grew larger than any grain of its type")
 
 
+# a grain of 1 nm (R* = 0.25 nm on another) is past the law's range for ice,
+# a0 > R* below R* = 9 pi gamma / E* = 0.76 nm (tests/unit: RangeOfGrainSizes);
+# a wall has R* = r = 0.5 nm. The run starts with 0.1 um grains, inside it.
+TINY_RANGE = "contact radius a0"
+WALL_ONLY = (f"pair_style zero 3e-7\npair_coeff * *\n"
+             "fix walls all wall/aggjkr zlo -5e-7 zhi 4e-7 squeeze none material 7e9 0.25 0.1 0.7168\n")
+
+
+@needs_lammps(20220000, "fix adapt diameter (atom_style sphere 1)")
+@pytest.mark.parametrize("where", ["pair", "wall"])
+def test_fix_adapt_shrinking_past_the_law_range_is_refused(where):
+    """The run starts inside the law's range; fix adapt shrinks the grains
+    to 1 nm at step 2 (not at its setup, which the setup's checks see):
+    the pair (and a wall, under pair zero) stop there."""
+    styles = (f"pair_style aggjkr\npair_coeff * * {ICE_FILE} ice\n" if where == "pair"
+              else WALL_ONLY)
+    text = raises(TWO_GRAINS.replace("atom_style sphere", "atom_style sphere 1")
+                  .replace("boundary p p p", "boundary p p f") + styles + """
+fix nve all nve
+variable d equal ternary(step<2,2e-7,1e-9)
+fix shrink all adapt 1 atom diameter v_d reset no
+run 4
+""", TINY_RANGE)
+    assert ("Pair aggjkr" if where == "pair" else "at a wall") in text
+
+
+@pytest.mark.parametrize("where", ["pair", "wall"])
+def test_deposited_grain_past_the_law_range_is_refused(tmp_path, where):
+    """Type 2 has a 0.1 um grain when the run starts, so the range checked
+    at init is that of 0.1 um grains; fix deposit then adds a 1 nm grain of
+    type 2: the pair (and a wall, under pair zero) stop at its insertion."""
+    mol = tmp_path / "tiny.mol"
+    mol.write_text("one grain\n\n1 atoms\n\nCoords\n\n1 0 0 0\n\nTypes\n\n1 2\n\n"
+                   "Diameters\n\n1 1e-9\n\nMasses\n\n1 5.2e-25\n")
+    styles = (f"pair_style aggjkr\npair_coeff * * {ICE_FILE} ice ice\n" if where == "pair"
+              else WALL_ONLY)
+    text = raises(grain_box("p p f", types=2, grains=((2, 0, 0, -2e-7),)) + styles + f"""
+molecule tiny {mol}
+region slot block 2e-7 3e-7 2e-7 3e-7 1e-7 2e-7
+fix drop all deposit 1 0 5 12345 region slot mol tiny near 1e-9 units box
+fix nve all nve
+run 10
+""", TINY_RANGE)
+    assert ("Pair aggjkr" if where == "pair" else "at a wall") in text
+
+
 def test_deposited_grains_of_a_new_type_touch(tmp_path):
     """Type 2 has no grains when the run starts; fix deposit drops one (a
     molecule file with its diameter) onto a type-1 grain: the cutoff covers
