@@ -54,11 +54,6 @@ add_test(NAME faults.kill_resume
           ${CMAKE_CURRENT_BINARY_DIR}/work/kill-resume)
 set_tests_properties(faults.kill_resume PROPERTIES LABELS faults
   ENVIRONMENT "AGGJKR_BIN=${AGGJKR_BIN_DIR};AGGJKR_MPIRUN=${MPIRUN}")
-# a resumed pile deck appends to its fix ave/time files ('append', which
-# LAMMPS 29Sep2021's fix ave/time lacks: there the deck cannot resume)
-if(AGGJKR_LAMMPS_DATE LESS 20230802)
-  set_tests_properties(faults.kill_resume PROPERTIES DISABLED TRUE)
-endif()
 add_test(NAME faults.fuzz_input
   COMMAND ${AGGJKR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/faults/fuzz_input.py
           --lmp ${AGGJKR_LMP} --builder ${AGGJKR_BIN_DIR}/aggjkr-build

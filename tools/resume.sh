@@ -1,12 +1,58 @@
 # Sourced by the scripts that resume a pile run (bash): where to resume
 # from after a job was killed, and the outputs cut back to that point.
 #   . "$top/tools/resume.sh"
+#   join_outputs RUNDIR                             # first, always
 #   restart=$(newest_readable_restart RUNDIR LMP)   # "" if there is none
-#   trim_outputs RUNDIR STEP
+#   vars=$(resume_outputs RUNDIR LMP STEP)          # deck variables to add
+#   ... run the deck with -var restart $restart $vars ...
+#   join_outputs RUNDIR
 # A job killed between two restart writes (walltime, OOM, scancel, a lost
 # node) has written rows past its last restart file, which the resumed run
 # writes again; one killed during write_restart leaves a truncated file
 # that read_restart refuses ("Incomplete or corrupted LAMMPS restart file").
+# A LAMMPS whose fix ave/time cannot append (29Sep2021) writes a resumed
+# run's rows into fresh files: the rows before wait in FILE.before, and
+# join_outputs puts them back in front, also after a job killed meanwhile.
+
+AVE_TIME_FILES="compression.txt totals.txt angles.txt section.txt"
+
+# Does this LAMMPS's fix ave/time take the keyword 'append'?
+ave_time_appends() {
+  printf 'region b block 0 1 0 1 0 1\ncreate_box 1 b\nvariable a equal 1\nfix f all ave/time 1 1 1 v_a append /dev/null\n' |
+    OMP_NUM_THREADS=1 "$1" -nocite -log none -screen none > /dev/null 2>&1
+}
+
+# FILE.before (the rows before a resume on a LAMMPS that cannot append)
+# back in front of FILE's rows; nothing to do when FILE already starts
+# with them (a job killed after joining, before removing FILE.before)
+join_outputs() {
+  local run=$1 f before
+  for f in $AVE_TIME_FILES; do
+    before="$run/$f.before"
+    [ -f "$before" ] || continue
+    if [ -f "$run/$f" ] && [ "$(grep -v -m1 '^#' "$run/$f")" != "$(grep -v -m1 '^#' "$before")" ]; then
+      { cat "$before"; grep -v '^#' "$run/$f" || true; } > "$run/.$f.join"
+      mv "$run/.$f.join" "$run/$f"
+    elif [ ! -f "$run/$f" ]; then
+      cp "$before" "$run/$f"
+    fi
+    rm "$before"
+  done
+}
+
+# Before a resume from the restart file of STEP: the outputs cut back to
+# it (trim_outputs), and on a LAMMPS that cannot append, set aside for
+# join_outputs; prints the deck variables that go with it ("-var fmode
+# file", or nothing)
+resume_outputs() {
+  local run=$1 lmp=$2 step=$3 f
+  trim_outputs "$run" "$step"
+  ave_time_appends "$lmp" && return 0
+  for f in $AVE_TIME_FILES; do
+    [ -f "$run/$f" ] && mv "$run/$f" "$run/$f.before"
+  done
+  echo "-var fmode file"
+}
 
 # The newest pile.restart.STEP in RUNDIR that LAMMPS reads to its end; a
 # newer one it cannot read is renamed FILE.incomplete, with a message.

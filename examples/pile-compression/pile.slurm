@@ -18,10 +18,12 @@ WALLTIME=${WALLTIME:-23:50:00}       # the run stops itself here, leaving time t
 # newest restart file LAMMPS reads whole, the outputs cut back to its step.
 # RESUME_TOOLS: the project's tools/ folder (resume.sh)
 . "${RESUME_TOOLS:?set RESUME_TOOLS to the USER-AGGJKR tools/ folder}/resume.sh"
+join_outputs .
 newest=$(newest_readable_restart . "$LMP")
-if [ -n "$newest" ]; then trim_outputs . "${newest##*.}"; fi
-resume=${newest:+-var restart $newest}
+resume=""
+if [ -n "$newest" ]; then resume="-var restart $newest $(resume_outputs . "$LMP" "${newest##*.}")"; fi
 srun "$LMP" -in "$DECK" $VARS $resume -var walltime "$WALLTIME" -log "log.lammps.$SLURM_JOB_ID"
+join_outputs .
 
 # the deck prints this line when fix halt stopped it at phi_end
 if grep -q "Fix halt condition for fix-id stop met" "log.lammps.$SLURM_JOB_ID"; then

@@ -30,10 +30,10 @@ fi
 # after a job killed at any point: the newest restart file LAMMPS can read
 # whole, and the outputs cut back to its step (tools/resume.sh)
 . "$top/tools/resume.sh"
+join_outputs .
 newest=$(newest_readable_restart . "$bin/lmp")
 if [ -n "$newest" ] && [ -s compression.txt ]; then
-  trim_outputs . "${newest##*.}"
-  start=(-var restart "$newest")
+  start=(-var restart "$newest" $(resume_outputs . "$bin/lmp" "${newest##*.}"))
   log="log.${newest##*.}.lammps"
   echo "resuming from $out/$newest"
 else
@@ -49,6 +49,7 @@ OMP_NUM_THREADS=1 stdbuf -o0 "${launch[@]}" "$bin/lmp" -in "$here/in.pile-compre
   -var every "${AGGJKR_EVERY:-2000}" -var snapshots "${AGGJKR_SNAPSHOTS:-100000}" \
   -var potentials "$top/potentials" \
   ${AGGJKR_DECK_VARS:-} -log "$log" > screen.txt 2>&1 || true
+join_outputs .
 echo "$log: $SECONDS s wall time on $np ranks" >> walltime.txt
 grep -q "Total wall time" "$log" || { tail -5 "$log"; echo "LAMMPS failed, see $out/$log"; exit 1; }
 if grep -q "Fix halt condition for fix-id stop met" "$log"; then

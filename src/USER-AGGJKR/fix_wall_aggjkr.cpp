@@ -146,7 +146,7 @@ FixWallAggJKR::FixWallAggJKR(LAMMPS *lmp, int narg, char **arg) :
   extvector = -1;
   extlist = new int[NVECTOR];
   // forces, works, energies and counts grow with the system; the rest not
-  const int ext[NVECTOR] = {1, 1, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+  const int ext[NVECTOR] = {1, 1, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0};
   for (int k = 0; k < NVECTOR; k++) extlist[k] = ext[k];
   energy_global_flag = 1;
   restart_global = 1;
@@ -719,6 +719,7 @@ void FixWallAggJKR::reduce()
   global[CONTACTS_TOP] = all[STEP_CONTACTS_TOP];
   global[SLIP_ENERGY] = all[TOTAL + TOTAL_SLIP_ENERGY];
   global[STIFFENING] = all[TOTAL + TOTAL_STIFFENING];
+  global[SQUEEZE_TIME] = t;
   reduced = true;
 }
 

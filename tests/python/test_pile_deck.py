@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from aggjkr.io import readers
-from conftest import LMP, MPIRUN, POTENTIALS, ROOT, needs_lammps, new_lammps
+from conftest import LAMMPS_DATE, LMP, MPIRUN, POTENTIALS, ROOT, needs_lammps, new_lammps
 
 DECK = os.path.join(ROOT, "examples", "pile-compression", "in.pile-compression")
 # a small pile whose top aggregate touches the top wall at once; tau is
@@ -52,8 +52,19 @@ def restart_state(path):
     return x, v, omega
 
 
-@needs_lammps(20230802, "appending to fix ave/time files (keyword append, not in 29Sep2021)")
-# with friction the contact springs (fix NEIGH_HISTORY) and the angular
+def resume_tools(function, *args):
+    """A function of tools/resume.sh, as run.sh and pile.slurm call it;
+    its output (resume_outputs: the deck variables to add)."""
+    script = f'. "{ROOT}/tools/resume.sh"; {function} "$@"'
+    res = subprocess.run(["bash", "-c", script, "resume"] + [str(a) for a in args],
+                         capture_output=True, text=True, check=True)
+    return res.stdout.split()
+
+
+# The resume as run.sh and pile.slurm make it: outputs cut back to the
+# restart step, and where fix ave/time cannot append (29Sep2021) fresh
+# files (-var fmode file) joined to the rows before.
+# With friction the contact springs (fix NEIGH_HISTORY) and the angular
 # velocities cross the restart too; both runs use the deck's 2e-11 s
 # (with friction it would halve it) so that the squeeze gets as far
 @pytest.mark.parametrize("tangential", ["none", "wada"])
@@ -66,8 +77,12 @@ def test_resume_continues_the_straight_run(pile10, tmp_path, tangential):
     assert rc == 0, out
     rc, out = run_deck(split, data=pile10, steps=300, **model)
     assert rc == 0, out
-    rc, out = run_deck(split, data=pile10, steps=300, restart="pile.restart.300", **model)
+    added = resume_tools("resume_outputs", split, LMP, 300)
+    assert added == ([] if LAMMPS_DATE >= 20230802 else ["-var", "fmode", "file"])
+    rc, out = run_deck(split, data=pile10, steps=300, restart="pile.restart.300",
+                       **dict(model, **dict(zip(added[1::3], added[2::3]))))
     assert rc == 0, out
+    resume_tools("join_outputs", split)
 
     # the top wall did work and grain contacts formed and broke: the
     # comparison below covers a squeeze in progress, not a pile at rest
