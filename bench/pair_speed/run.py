@@ -4,7 +4,8 @@ damping, no tangential force) on the same deck: one CPE ice aggregate of
 r_agg = 32 r (16384 grains; --r-agg 16: 2048), 1 MPI rank, 1 OpenMP thread.
 
     /usr/bin/python3 bench/pair_speed/run.py [--lmp build/bin/lmp] [--steps 2000] [--reps 3]
-        [--r-agg 32] [--sort-off] [--perf] [--friction] [--plugin aggjkrplugin.so] [--temp 3e5]
+        [--r-agg 32] [--sort-off] [--perf] [--friction] [--submodels [--stock]]
+        [--plugin aggjkrplugin.so] [--temp 3e5]
 
 The two styles run in turn, --reps times each; the medians are reported:
 time per atom-step, the ratio, time per contact, and memory per grain
@@ -18,6 +19,10 @@ vectorised contact law; pass 3: the force scatter) and the rest.
 frictionless run integrates), pair aggjkr tangential wada and pair granular
 with jkr, mindlin sliding, sds rolling and marshall twisting (both with fix
 nve/sphere; in.pair_speed).
+--submodels compares pair aggjkr with pair granular running the package's
+sub-models (normal and damping aggjkr, tangential linear_nohistory 0 0:
+doc/gran_sub_mod_aggjkr.rst; LAMMPS 2Aug2023 or newer), and with --stock
+also LAMMPS's own granular jkr + viscoelastic, for the framework's own cost.
 --temp sets the grains' temperature (K, LAMMPS's SI): 3e7 is the hot deck,
 whose neighbour list is rebuilt every few tens of steps.
 --plugin loads an aggjkrplugin.so into lmp first, so that its pair aggjkr
@@ -138,6 +143,10 @@ def main():
     ap.add_argument("--sort-off", action="store_true")
     ap.add_argument("--perf", action="store_true")
     ap.add_argument("--friction", action="store_true")
+    ap.add_argument("--submodels", action="store_true",
+                    help="pair granular with the package's sub-models against pair aggjkr")
+    ap.add_argument("--stock", action="store_true",
+                    help="with --submodels: also LAMMPS's pair granular jkr + viscoelastic")
     ap.add_argument("--temp", default="3e5",
                     help="grain temperature in K (3e7: the hot deck, a rebuild every ~45 steps)")
     ap.add_argument("--plugin", default=None,
@@ -159,6 +168,8 @@ def main():
     tangential = "linear_history 0 0 0" if "2021" in version else "linear_nohistory 0 0"
     if args.friction:
         return friction_comparison(args, builder, version, tangential)
+    if args.submodels:
+        return submodel_comparison(args, builder, version)
     variants = [("granular", 1000, "no"), ("aggjkr", 1000, "no")] + \
         ([("aggjkr", 0, "no")] if args.sort_off else [])
     with tempfile.TemporaryDirectory() as tmp:
@@ -209,6 +220,31 @@ def friction_comparison(args, builder, version, tangential):
           + ", ".join(f"{names[v]} {fastest[v]:.4f}" for v in variants)
           + f"; wada / frictionless {fastest[variants[1]] / fastest[variants[0]]:.2f}x, "
           f"granular / wada {fastest[variants[2]] / fastest[variants[1]]:.2f}x")
+
+
+def submodel_comparison(args, builder, version):
+    variants = [("aggjkr", 1000, "no"), ("granular_aggjkr", 1000, "no")] + \
+        ([("granular", 1000, "no")] if args.stock else [])
+    names = dict(zip(variants, ("pair aggjkr", "granular + aggjkr sub-models",
+                                "granular jkr + viscoelastic")))
+    with tempfile.TemporaryDirectory() as tmp:
+        _, res, runs = interleaved(args, builder, "linear_nohistory 0 0", variants, tmp)
+    a = res[variants[0]]
+    print(f"LAMMPS {version}; {a['natoms']:.0f} grains at {TEMP} K, {args.steps} steps, "
+          f"1 rank, 1 thread, medians of {args.reps} interleaved runs; "
+          f"{a['contacts']:.0f} contacts per step (aggjkr)")
+    print(f"{'style':32s} {'us/atom-step':>13s} {'pair us/atom-step':>18s} {'fastest us':>11s}")
+    for v in variants:
+        r = res[v]
+        print(f"{names[v]:32s} {r['us']:13.4f} {r['pair_us']:18.4f} "
+              f"{min(x['us'] for x in runs[v]):11.4f}")
+    g = res[variants[1]]
+    print(f"granular + aggjkr / pair aggjkr: {g['us'] / a['us']:.2f}x per atom-step "
+          f"(pair only {g['pair_us'] / a['pair_us']:.2f}x)")
+    if args.stock:
+        s = res[variants[2]]
+        print(f"granular + aggjkr / granular jkr: {g['us'] / s['us']:.2f}x per atom-step "
+              f"(pair only {g['pair_us'] / s['pair_us']:.2f}x)")
 
 
 if __name__ == "__main__":
