@@ -140,10 +140,17 @@ struct TangentialHistory {
    this step, and the energy the rolling and twisting springs gained
    because the contact radius changed (k_r and k_t grow with a, so the
    model is not conservative: this is the work that appears without a
-   force doing it, and it closes the energy balance). */
+   force doing it, and it closes the energy balance). The rolling and
+   twisting parts of the torques also on their own, in the form LAMMPS's
+   granular framework takes from its rolling and twisting sub-models: the
+   rolling spring as the force k_r xi / R* at the contact (its couple on i
+   is R* n x that force), the twisting torque on i as its component along
+   n (granular sub-models rolling wada and twisting wada,
+   gran_sub_mod_aggjkr.h). */
 struct TangentialResult {
   double fx, fy, fz, tix, tiy, tiz, tjx, tjy, tjz;
   double energy, dissipated, stiffening;
+  double roll_fx, roll_fy, roll_fz, twist;
 };
 
 namespace detail {
@@ -309,6 +316,10 @@ AGGJKR_TANGENTIAL_INLINE void tangential_step(const Tangential &t, const Tangent
   out.tjx = -m.lever_j * nfx - cx;
   out.tjy = -m.lever_j * nfy - cy;
   out.tjz = -m.lever_j * nfz - cz;
+  out.roll_fx = k_roll / t.rstar * xix;
+  out.roll_fy = k_roll / t.rstar * xiy;
+  out.roll_fz = k_roll / t.rstar * xiz;
+  out.twist = -k_twist * phi;
   out.energy = spring_energy(t, x, zx * zx + zy * zy + zz * zz, xx * xx + xy * xy + xz * xz,
                              phi_stored);
 }
