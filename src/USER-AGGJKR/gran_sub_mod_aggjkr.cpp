@@ -2,9 +2,11 @@
    SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
    USER-AGGJKR package for LAMMPS
 
-   normal aggjkr and damping aggjkr, the package's JKR law as granular
-   sub-models (gran_sub_mod_aggjkr.h). The law itself is aggjkr_jkr_law.h,
-   the checks and mixing of materials aggjkr_material.h.
+   normal aggjkr and damping aggjkr, the package's JKR law, and tangential,
+   rolling and twisting wada, its springs of Wada et al. (2007), as
+   granular sub-models (gran_sub_mod_aggjkr.h). The laws themselves are
+   aggjkr_jkr_law.h and aggjkr_tangential_law.h, the checks and mixing of
+   materials aggjkr_material.h.
 ------------------------------------------------------------------------- */
 
 // Only where LAMMPS has the granular sub-model framework (2Aug2023 or
@@ -49,6 +51,7 @@ GranSubModNormalAggJKR::GranSubModNormalAggJKR(GranularModel *gm, LAMMPS *lmp) :
   contact_radius_flag = 1;
   nsvector = 1;    // the contact radius a (pair granular's single(), fix wall/gran contacts)
   estar = gamma = 0.0;
+  gstar = gtwist = nu_contact = 0.0;
   mixed = 0;
   c = AggJKR::Contact{};
   c_reff = -1.0;
@@ -66,7 +69,13 @@ void GranSubModNormalAggJKR::coeffs_to_local()
     error->all(FLERR, "Granular normal model aggjkr E nu gamma: {}", problem);
   Emod = m.E;
   poiss = m.nu;
-  if (!mixed) estar = AggJKR::mix(m, m).estar;
+  if (!mixed) {
+    const AggJKR::ContactMaterial cm = AggJKR::mix(m, m);
+    estar = cm.estar;
+    gstar = cm.gstar;
+    gtwist = cm.gtwist;
+    nu_contact = cm.nu;
+  }
   gamma = m.gamma;
   c_reff = -1.0;    // the cached contact constants are stale
 }
@@ -74,8 +83,9 @@ void GranSubModNormalAggJKR::coeffs_to_local()
 /* ----------------------------------------------------------------------
    unlike types of pair granular that pair_coeff did not set: mixed from
    the two materials as pair aggjkr mixes them (aggjkr_material.h: 1/E*
-   summed, geometric mean of gamma). The coefficients kept for restart
-   files are a single material with that E* (and the mean nu).
+   summed, geometric mean of gamma; for tangential wada 1/G* summed, G_t
+   in series, the mean nu). The coefficients kept for restart files are a
+   single material with that E* (and the mean nu).
 ------------------------------------------------------------------------- */
 
 void GranSubModNormalAggJKR::mix_coeffs(double *icoeffs, double *jcoeffs)
@@ -84,6 +94,9 @@ void GranSubModNormalAggJKR::mix_coeffs(double *icoeffs, double *jcoeffs)
   const AggJKR::Material b{jcoeffs[0], jcoeffs[1], jcoeffs[2], 0.0, 0.0};
   const AggJKR::ContactMaterial cm = AggJKR::mix(a, b);
   estar = cm.estar;
+  gstar = cm.gstar;
+  gtwist = cm.gtwist;
+  nu_contact = cm.nu;
   mixed = 1;
   coeffs[0] = 2.0 * (1.0 - cm.nu * cm.nu) * cm.estar;
   coeffs[1] = cm.nu;
@@ -143,7 +156,11 @@ double GranSubModNormalAggJKR::pulloff_distance(double radi, double radj)
   // the law's range for these grains (aggjkr_material.h), as pair aggjkr
   // checks it: pair granular asks here in init_one on every rank, fix
   // wall/gran/region per grain on its owner, hence error->one
-  const std::string why = AggJKR::contact_problem(contact, reff, radi + radj, 0.0);
+  // with rolling wada also its xi_r_crit against R*, as pair aggjkr
+  // tangential wada checks it
+  const auto *rolling = dynamic_cast<GranSubModRollingWada *>(gm->rolling_model);
+  const double roll_crit = rolling ? rolling->critical_displacement() : 0.0;
+  const std::string why = AggJKR::contact_problem(contact, reff, radi + radj, roll_crit);
   if (!why.empty())
     error->one(FLERR, "Granular normal model aggjkr: {}, for grains of radii {:.4g} and {:.4g}",
                why, radi, radj);
@@ -228,6 +245,188 @@ double GranSubModDampingAggJKR::calculate_forces()
   // C_D a, which the tangential sub-models scale their damping with
   damp_prefactor = damp * cn.a0 * (y * y);
   return AggJKR::damping_force(damp * cn.a0, y, -gm->vnnr);
+}
+
+/* ----------------------------------------------------------------------
+   tangential wada: the sliding, rolling and twisting springs of pair
+   aggjkr tangential wada, no coefficients of its own: G*, G_t and nu come
+   from the normal model's material (1/G* = 2 (2 - nu1)(1 + nu1)/E1 +
+   2 (2 - nu2)(1 + nu2)/E2, 1/G_t = 1/G1 + 1/G2), xi_r_crit from rolling
+   wada. History: zeta (3), xi (3), phi, a/a0 of the last step
+   (TANGENTIAL_HISTORY values), negated for the partner of a pair as fix
+   NEIGH_HISTORY does for pair aggjkr (the law's orientation sign reads
+   the symmetric values right from either side).
+------------------------------------------------------------------------- */
+
+GranSubModTangentialWada::GranSubModTangentialWada(GranularModel *gm, LAMMPS *lmp) :
+    GranSubModTangential(gm, lmp)
+{
+  num_coeffs = 0;
+  size_history = AggJKR::TANGENTIAL_HISTORY;
+  contact_radius_flag = 1;
+  normal = nullptr;
+  rolling = nullptr;
+  out = AggJKR::TangentialResult{};
+  k = damp = mu = 0.0;    // read only by LAMMPS's twisting marshall, refused below
+}
+
+/* ---------------------------------------------------------------------- */
+
+void GranSubModTangentialWada::init()
+{
+  normal = dynamic_cast<GranSubModNormalAggJKR *>(gm->normal_model);
+  if (!normal)
+    error->all(FLERR,
+               "Granular tangential model wada needs the normal model aggjkr (its contact "
+               "radius and material), not {}",
+               gm->normal_model->name);
+  // the three springs are one law (aggjkr_tangential_law.h), as pair
+  // aggjkr's tangential wada: rolling and twisting are not optional
+  rolling = dynamic_cast<GranSubModRollingWada *>(gm->rolling_model);
+  if (!rolling || gm->twisting_model->name != "wada")
+    error->all(FLERR,
+               "Granular tangential model wada needs 'rolling wada xi_r_crit' and 'twisting "
+               "wada' (the three springs are one model), not rolling {} and twisting {}",
+               gm->rolling_model->name, gm->twisting_model->name);
+  // the law's contact geometry is that of two grains; LAMMPS's walls put
+  // the contact point at another distance (GranularModel::calculate_forces)
+  if (gm->contact_type != PAIR)
+    error->all(FLERR,
+               "Granular tangential model wada is for pair granular only, not fix wall/gran or "
+               "fix wall/gran/region (fix wall/aggjkr has it at flat walls)");
+}
+
+/* ----------------------------------------------------------------------
+   one step of the three springs (AggJKR::tangential_step) with the motion
+   pair aggjkr gives it: contact point at r ri / (ri + rj) from i's centre,
+   the history as stored, moved only in steps of a run (history_update)
+------------------------------------------------------------------------- */
+
+void GranSubModTangentialWada::calculate_forces()
+{
+  const AggJKR::Contact &c = normal->contact();
+  const double y = normal->root();
+  const AggJKR::Tangential t =
+      AggJKR::make_tangential(c, gm->Reff, normal->shear_modulus(), normal->twisting_modulus(),
+                              normal->contact_poisson(), rolling->critical_displacement());
+
+  AggJKR::TangentialMotion m;
+  m.nx = gm->nx[0];
+  m.ny = gm->nx[1];
+  m.nz = gm->nx[2];
+  m.lever_i = gm->r * (gm->radi / gm->radsum);
+  m.lever_j = gm->r - m.lever_i;
+  m.vx = gm->vi[0] - gm->vj[0];
+  m.vy = gm->vi[1] - gm->vj[1];
+  m.vz = gm->vi[2] - gm->vj[2];
+  m.wix = gm->omegai[0];
+  m.wiy = gm->omegai[1];
+  m.wiz = gm->omegai[2];
+  m.wjx = gm->omegaj[0];
+  m.wjy = gm->omegaj[1];
+  m.wjz = gm->omegaj[2];
+
+  double *history = &gm->history[history_index];
+  AggJKR::TangentialHistory h{history[0], history[1], history[2], history[3],
+                              history[4], history[5], history[6], history[7]};
+  AggJKR::tangential_step(t, m, y * y, gm->history_update ? gm->dt : 0.0, h, out);
+  history[0] = h.zeta_x;
+  history[1] = h.zeta_y;
+  history[2] = h.zeta_z;
+  history[3] = h.xi_x;
+  history[4] = h.xi_y;
+  history[5] = h.xi_z;
+  history[6] = h.phi;
+  history[7] = h.x_last;
+
+  // the framework applies fs at the contact point radi - delta/2 from i's
+  // centre (pair aggjkr: r ri / (ri + rj), the same for like radii)
+  gm->fs[0] = out.fx;
+  gm->fs[1] = out.fy;
+  gm->fs[2] = out.fz;
+}
+
+/* ----------------------------------------------------------------------
+   rolling wada xi_r_crit: the rolling spring of tangential wada, whose
+   couple on i is R* n x fr (GranularModel::calculate_forces)
+------------------------------------------------------------------------- */
+
+GranSubModRollingWada::GranSubModRollingWada(GranularModel *gm, LAMMPS *lmp) :
+    GranSubModRolling(gm, lmp)
+{
+  num_coeffs = 1;
+  roll_crit = 0.0;
+  tangential = nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void GranSubModRollingWada::coeffs_to_local()
+{
+  // the material rules' check of xi_r_crit (on the paper's ice otherwise)
+  AggJKR::Material m = AggJKR::ICE;
+  m.roll_crit = coeffs[0];
+  const std::string problem = AggJKR::material_problem(m);
+  if (!problem.empty()) error->all(FLERR, "Granular rolling model wada xi_r_crit: {}", problem);
+  if (!(m.roll_crit > 0.0))
+    error->all(FLERR,
+               "Granular rolling model wada: critical rolling displacement xi_r_crit = {} must "
+               "be > 0 (Wada et al. 2007 use 8 A)",
+               m.roll_crit);
+  roll_crit = m.roll_crit;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void GranSubModRollingWada::init()
+{
+  tangential = dynamic_cast<GranSubModTangentialWada *>(gm->tangential_model);
+  if (!tangential)
+    error->all(FLERR,
+               "Granular rolling model wada needs 'tangential wada' (the three springs are one "
+               "model), not tangential {}",
+               gm->tangential_model->name);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void GranSubModRollingWada::calculate_forces()
+{
+  const AggJKR::TangentialResult &out = tangential->result();
+  gm->fr[0] = out.roll_fx;
+  gm->fr[1] = out.roll_fy;
+  gm->fr[2] = out.roll_fz;
+}
+
+/* ----------------------------------------------------------------------
+   twisting wada: the twisting spring of tangential wada, its torque on i
+   along n (phi_crit = 1/(16 pi), no coefficients)
+------------------------------------------------------------------------- */
+
+GranSubModTwistingWada::GranSubModTwistingWada(GranularModel *gm, LAMMPS *lmp) :
+    GranSubModTwisting(gm, lmp)
+{
+  num_coeffs = 0;
+  tangential = nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void GranSubModTwistingWada::init()
+{
+  tangential = dynamic_cast<GranSubModTangentialWada *>(gm->tangential_model);
+  if (!tangential)
+    error->all(FLERR,
+               "Granular twisting model wada needs 'tangential wada' (the three springs are one "
+               "model), not tangential {}",
+               gm->tangential_model->name);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void GranSubModTwistingWada::calculate_forces()
+{
+  gm->magtortwist = tangential->result().twist;
 }
 
 #endif
