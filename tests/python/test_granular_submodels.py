@@ -14,7 +14,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import BIN, ICE_PAIR, ICE_WALL, LAMMPS_DATE, R_GRAIN, new_lammps, run_lmp
+from conftest import (BIN, ICE_PAIR, ICE_WALL, LAMMPS_DATE, R_GRAIN, new_lammps, read_state,
+                      run_lmp)
 
 pytestmark = pytest.mark.skipif(
     LAMMPS_DATE < 20230802,
@@ -392,6 +393,241 @@ def test_flat_walls(tmp_path, style):
     assert df < 1e-11 and dz < 1e-11
 
 
+# ---------------------------------------------------------------- friction
+
+ROLL_CRIT = 8e-10                      # xi_r_crit of potentials/ice.aggjkr
+ICE_WADA = ICE + (ROLL_CRIT,)          # E nu gamma C_D xi_r_crit
+OTHER_WADA = OTHER + (5e-10,)
+
+
+def friction_lines(style, materials=(ICE_WADA,)):
+    """pair aggjkr tangential wada, or pair granular with the aggjkr and
+    wada sub-models, one material (E nu gamma C_D xi_r_crit) per atom type,
+    unlike types mixed by the style's own rule."""
+    if style == "aggjkr":
+        lines = ["pair_style aggjkr tangential wada"] + [
+            f"pair_coeff {t} {t} {' '.join(map(str, m))}" for t, m in enumerate(materials, 1)]
+    else:
+        lines = ["pair_style granular"] + [
+            f"pair_coeff {t} {t} "
+            f"{granular_words(m[:4], f'wada rolling wada {m[4]} twisting wada')}"
+            for t, m in enumerate(materials, 1)]
+    return "\n".join(lines) + "\n"
+
+
+# the springs of two like ice grains (doc/model.rst section 8)
+NU = ICE[1]
+K_SLIDE = 8 * ICE[0] / (4 * (2 - NU) * (1 + NU)) * ICE_PAIR.a0
+SLIDE_CRIT = (2 - NU) / (16 * np.pi) * ICE_PAIR.a0
+TWIST_CRIT = 1 / (16 * np.pi)
+
+
+def two_grains_friction(workdir, style, motion, steps, radii=(R_GRAIN, R_GRAIN),
+                        newton="on"):
+    """Two grains 1.5 delta0 into contact along x, given the velocities and
+    spins of motion (LAMMPS commands) and no integrator: the geometry stays,
+    the springs grow by the same relative motion every step until they
+    slip. Forces and torques of every step."""
+    x2 = radii[0] + radii[1] - 1.5 * ICE_PAIR.delta0
+    deck = TWO_GRAINS.format(newton=newton, x2=x2, pair=friction_lines(style))
+    deck += f"""
+set group g1 diameter {2 * radii[0]:.17g}
+set group g2 diameter {2 * radii[1]:.17g}
+{motion}
+dump d all custom 1 forces.dump id fx fy fz tqx tqy tqz
+dump_modify d format float %.17g
+run {steps}
+"""
+    run_deck(deck, workdir)
+    steps = read_dump_steps(os.path.join(workdir, "forces.dump"))
+    return np.array([steps[s][:, 1:7] for s in sorted(steps)])    # step, grain, f and torque
+
+
+def relative_difference(a, g):
+    """max |a - g| / max |a| for the forces (columns 0-2) and the torques
+    (3-5) of the arrays (step, grain, column)."""
+    return (np.abs(a[..., :3] - g[..., :3]).max() / np.abs(a[..., :3]).max(),
+            np.abs(a[..., 3:] - g[..., 3:]).max() / np.abs(a[..., 3:]).max())
+
+
+def saturates(series, limit=None):
+    """The step from which the magnitude of series is held at its limit
+    (the value of the last step, or limit) to the end, having grown to it
+    over at least 20 steps: the spring slipped. None if it did not."""
+    mag = np.abs(series)
+    end = mag[-1] if limit is None else limit
+    at_limit = np.isclose(mag, end, rtol=1e-9, atol=0.0)
+    first = len(mag) - np.argmin(at_limit[::-1]) if not at_limit.all() else 0
+    return first if 20 <= first < 2 * len(mag) // 3 and mag[1] < 0.1 * end else None
+
+
+@pytest.mark.parametrize("newton", ["on", "off"])
+@pytest.mark.parametrize("case", ["sliding", "rolling", "twisting"])
+def test_two_grains_wada_springs(tmp_path, case, newton):
+    """Each spring driven past its critical displacement: grain 2 sliding
+    at 1 m/s along y (zeta_crit after 44 steps), opposite spins about z
+    (rolling: xi_r_crit after 267 steps), opposite spins about the normal x
+    (twisting: phi_crit after 199 steps). Pair granular with
+    aggjkr + wada sub-models gives pair aggjkr tangential wada's forces and
+    torques on both grains at every step."""
+    motion = {"sliding": "velocity g2 set 0 1.0 0",
+              "rolling": "set group g1 omega 0 0 3e6\nset group g2 omega 0 0 -3e6",
+              "twisting": "set group g1 omega 5e6 0 0\nset group g2 omega -5e6 0 0"}[case]
+    a = two_grains_friction(tmp_path / "aggjkr", "aggjkr", motion, 600, newton=newton)
+    g = two_grains_friction(tmp_path / "granular", "granular", motion, 600, newton=newton)
+    assert a.shape == g.shape
+    # the spring slipped: held at its limit over the last steps
+    if case == "sliding":
+        slip = saturates(a[:, 1, 1], K_SLIDE * SLIDE_CRIT)
+        assert np.abs(a[:, 1, 3:]).max() > 0.0          # the sliding force's torque
+    elif case == "rolling":
+        slip = saturates(a[:, 0, 5])                     # k_r xi_r_crit about z
+        # pure rolling: no sliding force (but round-off in the contact point)
+        assert np.abs(a[:, :, 1:3]).max() < 1e-12 * K_SLIDE * SLIDE_CRIT
+    else:
+        slip = saturates(a[:, 0, 3])                     # k_t phi_crit about x
+        assert np.abs(a[:, :, 4:]).max() == 0.0          # only along the normal
+    assert slip is not None
+    df, dt = relative_difference(a, g)
+    print(f"two grains, {case}, newton {newton}: slips from step {slip}; "
+          f"max |dF| / max |F| = {df:.2e}, max |dT| / max |T| = {dt:.2e}")
+    assert df < 1e-12 and dt < 1e-12
+
+
+def test_two_grains_wada_free(tmp_path):
+    """Two free grains in contact (fix nve/sphere) given velocities and spins
+    in all directions: the contact slides, rolls, twists and turns as the
+    pair tumbles. The same trajectories, forces and torques over 3000
+    steps."""
+    res = {}
+    for style in ("aggjkr", "granular"):
+        deck = TWO_GRAINS.format(newton="on", x2=2 * R_GRAIN - ICE_PAIR.delta0,
+                                 pair=friction_lines(style))
+        deck += """
+velocity g1 set 0.05 0.3 -0.2
+velocity g2 set -0.05 -0.1 0.25
+set group g1 omega 2e6 -1e6 3e6
+set group g2 omega -1e6 2.5e6 -2e6
+fix nve all nve/sphere
+dump d all custom 10 state.dump id x y z omegax omegay omegaz fx fy fz tqx tqy tqz
+dump_modify d format float %.17g
+run 3000
+"""
+        run_deck(deck, tmp_path / style)
+        steps = read_dump_steps(os.path.join(tmp_path / style, "state.dump"))
+        res[style] = np.array([steps[s][:, 1:] for s in sorted(steps)])
+    a, g = res["aggjkr"], res["granular"]
+    # still in contact at the end, and the springs moved the spins
+    assert np.abs(a[-1, :, 6:9]).max() > 0.0
+    df, dt = relative_difference(a[..., 6:], g[..., 6:])
+    dx = np.abs(a[..., :3] - g[..., :3]).max() / R_GRAIN
+    dw = np.abs(a[..., 3:6] - g[..., 3:6]).max() / np.abs(a[..., 3:6]).max()
+    print(f"two grains, free: max |dF| / max |F| = {df:.2e}, max |dT| / max |T| = {dt:.2e}, "
+          f"max |dx| / r = {dx:.2e}, max |d omega| / max |omega| = {dw:.2e}")
+    assert df < 1e-10 and dt < 1e-10 and dx < 1e-13 and dw < 1e-10
+
+
+def test_two_grains_wada_unlike_radii(tmp_path):
+    """Grains of 0.9 r and 1.1 r sliding: the same forces to round-off, but
+    the torques differ by what the framework's contact point makes of the
+    same tangential force. GranularModel::calculate_forces applies it at
+    r_i - delta/2 from grain i's centre (and r_j - delta/2 from j's); pair
+    aggjkr at r r_i / (r_i + r_j), which divides the centre distance in the
+    ratio of the radii. Equal for like radii; here the arms differ by
+    (r_i - r_j) delta / (2 (r_i + r_j)), opposite for the two grains (the
+    sum of the torques, and so the angular momentum, is the same)."""
+    radii = (0.9 * R_GRAIN, 1.1 * R_GRAIN)
+    motion = "velocity g2 set 0 1.0 0"
+    a = two_grains_friction(tmp_path / "aggjkr", "aggjkr", motion, 100, radii)
+    g = two_grains_friction(tmp_path / "granular", "granular", motion, 100, radii)
+    df = np.abs(a[..., :3] - g[..., :3]).max() / np.abs(a[..., :3]).max()
+    assert df < 1e-12
+    # grain 1 at the origin, grain 2 along +x: n (from 2 to 1) = -x, and
+    # the torque of the force f on grain 1 about its centre is -arm n x f
+    delta = radii[0] + radii[1] - (radii[0] + radii[1] - 1.5 * ICE_PAIR.delta0)
+    arm_gap = (radii[0] - radii[1]) * delta / (2 * (radii[0] + radii[1]))
+    fy1 = a[:, 0, 1]
+    expected = np.zeros_like(a[..., 3:])
+    expected[:, 0, 2] = arm_gap * fy1        # -(arm gap) n x f, n x f = -f_y z
+    expected[:, 1, 2] = -arm_gap * fy1
+    dt = g[..., 3:] - a[..., 3:]
+    scale = np.abs(a[..., 3:]).max()
+    rel = np.abs(dt).max() / scale
+    print(f"two grains of 0.9 r and 1.1 r, sliding: max |dF| / max |F| = {df:.2e}, "
+          f"max |dT| / max |T| = {rel:.2e}, of which not the arms' gap: "
+          f"{np.abs(dt - expected).max() / scale:.2e}")
+    assert rel > 1e-5                                # not round-off
+    assert np.abs(dt - expected).max() < 1e-9 * scale
+
+
+FRICTION_PILE = """
+units si
+atom_style sphere
+atom_modify map array
+boundary f f f
+newton {newton}
+fix mol all property/atom mol ghost yes
+read_data {data} fix mol NULL Molecules extra/atom/types 1
+{materials}
+comm_modify vel yes
+timestep 1e-11
+neighbor 2e-8 bin
+neigh_modify delay 0 every 1 check yes
+change_box all x scale 0.98 y scale 0.98 z scale 0.98 remap
+{pair}
+velocity all create 3e5 4928 dist gaussian loop geom
+# spins by a fixed function of the ID: rolling and twisting from the start
+variable wx atom 2e6*sin(1.3*id)
+variable wy atom 2e6*cos(0.7*id)
+variable wz atom 2e6*sin(2.9*id+1)
+set group all omega v_wx v_wy v_wz
+fix nve all nve/sphere
+{stats}
+run {steps}
+write_dump all custom final.dump id x y z omegax omegay omegaz fx fy fz tqx tqy tqz modify format float %.17g
+"""
+
+
+@pytest.mark.parametrize("two", [False, True], ids=["one material", "two materials"])
+@pytest.mark.parametrize("newton", ["on", "off"])
+def test_pile_wada(tmp_path, cpe10, newton, two):
+    """A squeezed aggregate of a few hundred grains with spins and thermal
+    velocities, 200 steps (contacts slide, roll, twist, form and break):
+    per-grain forces, torques, positions and spins. Two materials: every
+    other grain of a second one with another xi_r_crit (the mixing of E*,
+    G*, G_t, nu and xi_r_crit; the grains of like radii)."""
+    materials = (ICE_WADA, OTHER_WADA) if two else (ICE_WADA, ICE_WADA)
+    retype = "variable odd atom id%2\ngroup odd variable odd\nset group odd type 2" if two else ""
+    res = {}
+    for style in ("aggjkr", "granular"):
+        # pair aggjkr's counts: contacts now, formed, broken; slip energy
+        stats = ("compute jkr all pair aggjkr\n"
+                 "thermo_style custom step c_jkr[1] c_jkr[2] c_jkr[3] c_jkr[6]\n"
+                 "thermo 200" if style == "aggjkr" else "")
+        deck = FRICTION_PILE.format(data=cpe10, newton=newton, materials=retype,
+                                    pair=friction_lines(style, materials), stats=stats,
+                                    steps=200)
+        out = run_deck(deck, tmp_path / style)
+        if style == "aggjkr":
+            row = [l.split() for l in out.splitlines() if l.strip().startswith("200 ")][-1]
+            now, formed, broken, slip = (float(w) for w in row[1:5])
+            # contacts formed and broke, and springs slipped
+            assert formed > now > 500 and broken > 0 and slip > 0.0, (now, formed, broken, slip)
+        res[style] = read_state(os.path.join(tmp_path / style, "final.dump"))
+    a, g = res["aggjkr"], res["granular"]
+    assert np.array_equal(a[:, 0], g[:, 0]) and len(a) > 200
+    df, dt = relative_difference(a[:, 7:], g[:, 7:])
+    dx = np.abs(a[:, 1:4] - g[:, 1:4]).max() / R_GRAIN
+    dw = np.abs(a[:, 4:7] - g[:, 4:7]).max() / np.abs(a[:, 4:7]).max()
+    print(f"pile with friction, {2 if two else 1} material(s), newton {newton}, {len(a)} grains, "
+          f"{now:.0f} contacts "
+          f"({formed:.0f} formed, {broken:.0f} broken): max |dF| / max |F| = {df:.2e}, "
+          f"max |dT| / max |T| = {dt:.2e}, max |dx| / r = {dx:.2e}, "
+          f"max |d omega| / max |omega| = {dw:.2e}")
+    assert np.abs(a[:, 10:13]).max() > 0.0
+    assert df < 1e-11 and dt < 1e-11 and dx < 1e-13 and dw < 1e-11
+
+
 # ---------------------------------------------------------------- bad input
 
 BAD = """
@@ -438,4 +674,35 @@ def test_bad_coefficients(coeff, needle):
         lmp.commands_string(BAD.format(coeff=coeff))
     assert needle in str(err.value), str(err.value)
     assert "aggjkr" in str(err.value)
+    lmp.close()
+
+
+GOOD = "aggjkr 7e9 0.25 0.1 damping aggjkr 0.7"
+FREE = "tangential linear_nohistory 0 0"
+
+
+@pytest.mark.parametrize("coeff,needle", [
+    (f"{GOOD} tangential wada\nrun 0", "needs 'rolling wada xi_r_crit' and 'twisting wada'"),
+    (f"{GOOD} tangential wada rolling wada 8e-10\nrun 0",
+     "needs 'rolling wada xi_r_crit' and 'twisting wada'"),
+    (f"{GOOD} tangential wada twisting wada\nrun 0",
+     "needs 'rolling wada xi_r_crit' and 'twisting wada'"),
+    (f"{GOOD} tangential wada rolling wada 0 twisting wada", "xi_r_crit = 0 must be > 0"),
+    (f"{GOOD} tangential wada rolling wada -8e-10 twisting wada",
+     "critical rolling displacement xi_r_crit = -8e-10"),
+    (f"{GOOD} {FREE} rolling wada 8e-10\nrun 0", "rolling model wada needs 'tangential wada'"),
+    (f"{GOOD} {FREE} twisting wada\nrun 0", "twisting model wada needs 'tangential wada'"),
+    ("hertz/material 7e9 0.5 0.25 damping mass_velocity tangential wada rolling wada 8e-10 "
+     "twisting wada\nrun 0", "tangential model wada needs the normal model aggjkr"),
+    # xi_r_crit beyond R* = 5e-8 m of two 0.1 um grains, refused as pair aggjkr does
+    (f"{GOOD} tangential wada rolling wada 1e-7 twisting wada\nrun 0",
+     "xi_r_crit = 1e-07 > reduced radius R* = 5e-08"),
+    (f"{GOOD} {FREE}\nfix w all wall/gran granular {GOOD} tangential wada rolling wada 8e-10 "
+     "twisting wada zplane -4e-7 4e-7\nrun 0", "is for pair granular only"),
+])
+def test_bad_wada(coeff, needle):
+    lmp = new_lammps()
+    with pytest.raises(Exception) as err:
+        lmp.commands_string(BAD.format(coeff=coeff))
+    assert needle in str(err.value), str(err.value)
     lmp.close()
