@@ -116,6 +116,50 @@ TEST(TangentialLaw, SpringsTurnWithARigidlyRotatingPair)
   }
 }
 
+TEST(TangentialLaw, RollingForceAndTwistGiveTheCouple)
+{
+  // the rolling force and twisting torque that the granular sub-models
+  // rolling wada and twisting wada hand LAMMPS's framework: the torques on
+  // i and j are the sliding force's moments plus the couple R* n x
+  // roll_f + twist n (on i; its opposite on j), roll_f in the contact
+  // plane; on either side of a contact (the stored orientation +1, and
+  // -1 for the negated values a partner is handed)
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Tangential t = ice();
+  for (int trial = 0; trial < 20; trial++) {
+    const V n = unit({u(rng), u(rng), u(rng)});
+    const double gap = 2 * r - 1e-9;
+    TangentialHistory h = loaded(n, rng);
+    if (trial % 2) {
+      h = TangentialHistory{-h.zeta_x, -h.zeta_y, -h.zeta_z, -h.xi_x, -h.xi_y,
+                            -h.xi_z,   -h.phi,    -h.x_last};
+    }
+    TangentialResult out;
+    const TangentialMotion m = motion(n, gap, {u(rng), u(rng), u(rng)},
+                                      {1e6 * u(rng), 1e6 * u(rng), 1e6 * u(rng)},
+                                      {1e6 * u(rng), 1e6 * u(rng), 1e6 * u(rng)});
+    tangential_step(t, m, 1.1, 1e-11, h, out);
+    const V nf = cross(n, {out.fx, out.fy, out.fz});
+    const V roll = cross(n, {out.roll_fx, out.roll_fy, out.roll_fz});
+    const V couple = {t.rstar * roll.x + out.twist * n.x, t.rstar * roll.y + out.twist * n.y,
+                      t.rstar * roll.z + out.twist * n.z};
+    const double scale = std::sqrt(out.tix * out.tix + out.tiy * out.tiy + out.tiz * out.tiz);
+    ASSERT_GT(std::fabs(out.twist), 0.0);
+    ASSERT_GT(std::sqrt(dot(roll, roll)), 0.0);
+    EXPECT_NEAR(out.tix, couple.x - m.lever_i * nf.x, 1e-12 * scale) << trial;
+    EXPECT_NEAR(out.tiy, couple.y - m.lever_i * nf.y, 1e-12 * scale) << trial;
+    EXPECT_NEAR(out.tiz, couple.z - m.lever_i * nf.z, 1e-12 * scale) << trial;
+    EXPECT_NEAR(out.tjx, -couple.x - m.lever_j * nf.x, 1e-12 * scale) << trial;
+    EXPECT_NEAR(out.tjy, -couple.y - m.lever_j * nf.y, 1e-12 * scale) << trial;
+    EXPECT_NEAR(out.tjz, -couple.z - m.lever_j * nf.z, 1e-12 * scale) << trial;
+    const double roll_mag = std::sqrt(out.roll_fx * out.roll_fx + out.roll_fy * out.roll_fy +
+                                      out.roll_fz * out.roll_fz);
+    EXPECT_NEAR(out.roll_fx * n.x + out.roll_fy * n.y + out.roll_fz * n.z, 0.0,
+                1e-12 * roll_mag);
+  }
+}
+
 TEST(TangentialLaw, ForcesAndTorquesBalance)
 {
   // the force on i at -lever_i n, the opposite on j at +lever_j n, and the
