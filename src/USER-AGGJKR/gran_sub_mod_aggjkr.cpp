@@ -330,6 +330,16 @@ void GranSubModTangentialWada::calculate_forces()
   AggJKR::TangentialHistory h{history[0], history[1], history[2], history[3],
                               history[4], history[5], history[6], history[7]};
   AggJKR::tangential_step(t, m, y * y, gm->history_update ? gm->dt : 0.0, h, out);
+  // the framework applies fs at the contact point radi - delta/2 from i's
+  // centre (pair aggjkr: r ri / (ri + rj), the same for like radii)
+  gm->fs[0] = out.fx;
+  gm->fs[1] = out.fy;
+  gm->fs[2] = out.fz;
+  // pair granular's single() (compute pair/local) evaluates the contact
+  // once more, on its stored history: that must leave the springs as they
+  // are (under pair granular, the one framework user here, see init(),
+  // only single() sets calculate_svector)
+  if (gm->calculate_svector) return;
   history[0] = h.zeta_x;
   history[1] = h.zeta_y;
   history[2] = h.zeta_z;
@@ -338,12 +348,6 @@ void GranSubModTangentialWada::calculate_forces()
   history[5] = h.xi_z;
   history[6] = h.phi;
   history[7] = h.x_last;
-
-  // the framework applies fs at the contact point radi - delta/2 from i's
-  // centre (pair aggjkr: r ri / (ri + rj), the same for like radii)
-  gm->fs[0] = out.fx;
-  gm->fs[1] = out.fy;
-  gm->fs[2] = out.fz;
 }
 
 /* ----------------------------------------------------------------------

@@ -628,6 +628,31 @@ def test_pile_wada(tmp_path, cpe10, newton, two):
     assert df < 1e-11 and dt < 1e-11 and dx < 1e-13 and dw < 1e-11
 
 
+def test_pair_local_leaves_the_springs(tmp_path, cpe10):
+    """compute pair/local on pair granular evaluates each contact again
+    (PairGranular::single): it reports the springs (fs, |fs|, fr, |fr|,
+    the twisting torque) and must not move them: the same pile with and
+    without it, dumped every step, ends bit for bit the same."""
+    res = {}
+    for name, extra in (("plain", ""),
+                        ("local", "compute pl all pair/local p4 p8 p9\n"
+                                  "dump dl all local 1 local.dump index c_pl[1] c_pl[2] c_pl[3]\n"
+                                  "dump_modify dl format float %.17g")):
+        deck = FRICTION_PILE.format(data=cpe10, newton="on", materials="",
+                                    pair=friction_lines("granular", (ICE_WADA, ICE_WADA)),
+                                    stats=extra, steps=100)
+        run_deck(deck, tmp_path / name)
+        res[name] = read_state(os.path.join(tmp_path / name, "final.dump"))
+    assert np.array_equal(res["plain"], res["local"])
+    local = read_local(os.path.join(tmp_path / "local", "local.dump"))
+    slide, roll, twist = local[:, 1], local[:, 2], np.abs(local[:, 3])
+    assert len(local) > 500
+    # the sliding force within its limit, and some contacts at it
+    assert slide.max() <= K_SLIDE * SLIDE_CRIT * (1 + 1e-12)
+    assert np.isclose(slide, K_SLIDE * SLIDE_CRIT, rtol=1e-9).any()
+    assert roll.max() > 0.0 and twist.max() > 0.0
+
+
 # ---------------------------------------------------------------- bad input
 
 BAD = """
