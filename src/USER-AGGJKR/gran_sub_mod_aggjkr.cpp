@@ -267,6 +267,7 @@ GranSubModTangentialWada::GranSubModTangentialWada(GranularModel *gm, LAMMPS *lm
   normal = nullptr;
   rolling = nullptr;
   out = AggJKR::TangentialResult{};
+  gap = 0.0;
   k = damp = mu = 0.0;    // read only by LAMMPS's twisting marshall, refused below
 }
 
@@ -330,11 +331,15 @@ void GranSubModTangentialWada::calculate_forces()
   AggJKR::TangentialHistory h{history[0], history[1], history[2], history[3],
                               history[4], history[5], history[6], history[7]};
   AggJKR::tangential_step(t, m, y * y, gm->history_update ? gm->dt : 0.0, h, out);
-  // the framework applies fs at the contact point radi - delta/2 from i's
-  // centre (pair aggjkr: r ri / (ri + rj), the same for like radii)
   gm->fs[0] = out.fx;
   gm->fs[1] = out.fy;
   gm->fs[2] = out.fz;
+  // GranularModel::calculate_forces applies fs at radi - delta/2 from i's
+  // centre and radj - delta/2 from j's; pair aggjkr at lever_i = r ri /
+  // (ri + rj) and lever_j = r - lever_i. The arms differ by gap on i and
+  // by -gap on j (their sums are both r): rolling wada adds the couple
+  // that moves fs to pair aggjkr's point
+  gap = (gm->radi - 0.5 * gm->delta) - m.lever_i;
   // pair granular's single() (compute pair/local) evaluates the contact
   // once more, on its stored history: that must leave the springs as they
   // are (under pair granular, the one framework user here, see init(),
@@ -352,7 +357,12 @@ void GranSubModTangentialWada::calculate_forces()
 
 /* ----------------------------------------------------------------------
    rolling wada xi_r_crit: the rolling spring of tangential wada, whose
-   couple on i is R* n x fr (GranularModel::calculate_forces)
+   couple on i is R* n x fr (GranularModel::calculate_forces), its
+   opposite on j. fr = k_r xi / R* (the law's rolling force), plus, for
+   unlike radii, gap fs / R*: the framework's torques of fs are
+   -(arm) n x fs with arms longer by gap on i and shorter by gap on j
+   than pair aggjkr's, and the couple gap n x fs on i (its opposite on j)
+   puts them back to pair aggjkr's torques
 ------------------------------------------------------------------------- */
 
 GranSubModRollingWada::GranSubModRollingWada(GranularModel *gm, LAMMPS *lmp) :
@@ -397,9 +407,10 @@ void GranSubModRollingWada::init()
 void GranSubModRollingWada::calculate_forces()
 {
   const AggJKR::TangentialResult &out = tangential->result();
-  gm->fr[0] = out.roll_fx;
-  gm->fr[1] = out.roll_fy;
-  gm->fr[2] = out.roll_fz;
+  const double shift = tangential->lever_gap() / gm->Reff;
+  gm->fr[0] = out.roll_fx + shift * out.fx;
+  gm->fr[1] = out.roll_fy + shift * out.fy;
+  gm->fr[2] = out.roll_fz + shift * out.fz;
 }
 
 /* ----------------------------------------------------------------------

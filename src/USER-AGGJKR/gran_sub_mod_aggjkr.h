@@ -108,11 +108,15 @@ namespace Granular_NS {
     // the springs' result of the contact last evaluated (for rolling and
     // twisting wada, which the framework calls after this)
     const AggJKR::TangentialResult &result() const { return out; }
+    // how much farther from i's centre the framework applies the sliding
+    // force than pair aggjkr does (0 for like radii; see the .cpp)
+    double lever_gap() const { return gap; }
 
    protected:
     GranSubModNormalAggJKR *normal;
     GranSubModRollingWada *rolling;
     AggJKR::TangentialResult out;
+    double gap;
   };
 
   /* ---------------------------------------------------------------------- */

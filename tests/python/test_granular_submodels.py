@@ -528,36 +528,26 @@ run 3000
 
 
 def test_two_grains_wada_unlike_radii(tmp_path):
-    """Grains of 0.9 r and 1.1 r sliding: the same forces to round-off, but
-    the torques differ by what the framework's contact point makes of the
-    same tangential force. GranularModel::calculate_forces applies it at
-    r_i - delta/2 from grain i's centre (and r_j - delta/2 from j's); pair
-    aggjkr at r r_i / (r_i + r_j), which divides the centre distance in the
-    ratio of the radii. Equal for like radii; here the arms differ by
-    (r_i - r_j) delta / (2 (r_i + r_j)), opposite for the two grains (the
-    sum of the torques, and so the angular momentum, is the same)."""
+    """Grains of 0.9 r and 1.1 r sliding: the same forces and torques. The
+    framework (GranularModel::calculate_forces) applies the tangential force
+    at r_i - delta/2 from grain i's centre and r_j - delta/2 from j's; pair
+    aggjkr at r r_i / (r_i + r_j) and r r_j / (r_i + r_j). The arms differ by
+    (r_i - r_j) delta / (2 (r_i + r_j)), opposite on the two grains, which
+    rolling wada's couple takes back (without it the torques here differ
+    by 7e-4 of the largest)."""
     radii = (0.9 * R_GRAIN, 1.1 * R_GRAIN)
     motion = "velocity g2 set 0 1.0 0"
     a = two_grains_friction(tmp_path / "aggjkr", "aggjkr", motion, 100, radii)
     g = two_grains_friction(tmp_path / "granular", "granular", motion, 100, radii)
-    df = np.abs(a[..., :3] - g[..., :3]).max() / np.abs(a[..., :3]).max()
-    assert df < 1e-12
-    # grain 1 at the origin, grain 2 along +x: n (from 2 to 1) = -x, and
-    # the torque of the force f on grain 1 about its centre is -arm n x f
-    delta = radii[0] + radii[1] - (radii[0] + radii[1] - 1.5 * ICE_PAIR.delta0)
-    arm_gap = (radii[0] - radii[1]) * delta / (2 * (radii[0] + radii[1]))
-    fy1 = a[:, 0, 1]
-    expected = np.zeros_like(a[..., 3:])
-    expected[:, 0, 2] = arm_gap * fy1        # -(arm gap) n x f, n x f = -f_y z
-    expected[:, 1, 2] = -arm_gap * fy1
-    dt = g[..., 3:] - a[..., 3:]
-    scale = np.abs(a[..., 3:]).max()
-    rel = np.abs(dt).max() / scale
+    assert saturates(a[:, 1, 1]) is not None
+    df, dt = relative_difference(a, g)
+    # the torques of the sliding force itself differ by more than round-off
+    # between the two arms: arm gap / arm
+    delta = 1.5 * ICE_PAIR.delta0
+    arm_gap = abs(radii[0] - radii[1]) * delta / (2 * (radii[0] + radii[1]))
     print(f"two grains of 0.9 r and 1.1 r, sliding: max |dF| / max |F| = {df:.2e}, "
-          f"max |dT| / max |T| = {rel:.2e}, of which not the arms' gap: "
-          f"{np.abs(dt - expected).max() / scale:.2e}")
-    assert rel > 1e-5                                # not round-off
-    assert np.abs(dt - expected).max() < 1e-9 * scale
+          f"max |dT| / max |T| = {dt:.2e} (the arms differ by {arm_gap / radii[0]:.1e} of r_1)")
+    assert df < 1e-12 and dt < 1e-12
 
 
 FRICTION_PILE = """
@@ -573,7 +563,7 @@ comm_modify vel yes
 timestep 1e-11
 neighbor 2e-8 bin
 neigh_modify delay 0 every 1 check yes
-change_box all x scale 0.98 y scale 0.98 z scale 0.98 remap
+change_box all x scale {scale} y scale {scale} z scale {scale} remap
 {pair}
 velocity all create 3e5 4928 dist gaussian loop geom
 # spins by a fixed function of the ID: rolling and twisting from the start
@@ -588,16 +578,17 @@ write_dump all custom final.dump id x y z omegax omegay omegaz fx fy fz tqx tqy 
 """
 
 
-@pytest.mark.parametrize("two", [False, True], ids=["one material", "two materials"])
+@pytest.mark.parametrize("poly", [False, True], ids=["monodisperse", "polydisperse"])
 @pytest.mark.parametrize("newton", ["on", "off"])
-def test_pile_wada(tmp_path, cpe10, newton, two):
+def test_pile_wada(tmp_path, cpe10, newton, poly):
     """A squeezed aggregate of a few hundred grains with spins and thermal
     velocities, 200 steps (contacts slide, roll, twist, form and break):
-    per-grain forces, torques, positions and spins. Two materials: every
-    other grain of a second one with another xi_r_crit (the mixing of E*,
-    G*, G_t, nu and xi_r_crit; the grains of like radii)."""
-    materials = (ICE_WADA, OTHER_WADA) if two else (ICE_WADA, ICE_WADA)
-    retype = "variable odd atom id%2\ngroup odd variable odd\nset group odd type 2" if two else ""
+    per-grain forces, torques, positions and spins. Polydisperse: radii
+    0.95-1.05 r, every other grain of a second material with another
+    xi_r_crit (the mixing of E*, G*, G_t, nu and xi_r_crit, and the arms of
+    the sliding force of unlike grains)."""
+    materials = (ICE_WADA, OTHER_WADA) if poly else (ICE_WADA, ICE_WADA)
+    retype = POLY if poly else ""
     res = {}
     for style in ("aggjkr", "granular"):
         # pair aggjkr's counts: contacts now, formed, broken; slip energy
@@ -605,6 +596,7 @@ def test_pile_wada(tmp_path, cpe10, newton, two):
                  "thermo_style custom step c_jkr[1] c_jkr[2] c_jkr[3] c_jkr[6]\n"
                  "thermo 200" if style == "aggjkr" else "")
         deck = FRICTION_PILE.format(data=cpe10, newton=newton, materials=retype,
+                                    scale=0.99 if poly else 0.98,
                                     pair=friction_lines(style, materials), stats=stats,
                                     steps=200)
         out = run_deck(deck, tmp_path / style)
@@ -612,14 +604,15 @@ def test_pile_wada(tmp_path, cpe10, newton, two):
             row = [l.split() for l in out.splitlines() if l.strip().startswith("200 ")][-1]
             now, formed, broken, slip = (float(w) for w in row[1:5])
             # contacts formed and broke, and springs slipped
-            assert formed > now > 500 and broken > 0 and slip > 0.0, (now, formed, broken, slip)
+            assert formed > now > 250 and broken > 0 and slip > 0.0, (now, formed, broken, slip)
         res[style] = read_state(os.path.join(tmp_path / style, "final.dump"))
     a, g = res["aggjkr"], res["granular"]
     assert np.array_equal(a[:, 0], g[:, 0]) and len(a) > 200
     df, dt = relative_difference(a[:, 7:], g[:, 7:])
     dx = np.abs(a[:, 1:4] - g[:, 1:4]).max() / R_GRAIN
     dw = np.abs(a[:, 4:7] - g[:, 4:7]).max() / np.abs(a[:, 4:7]).max()
-    print(f"pile with friction, {2 if two else 1} material(s), newton {newton}, {len(a)} grains, "
+    print(f"pile with friction, {'poly' if poly else 'mono'}disperse, newton {newton}, "
+          f"{len(a)} grains, "
           f"{now:.0f} contacts "
           f"({formed:.0f} formed, {broken:.0f} broken): max |dF| / max |F| = {df:.2e}, "
           f"max |dT| / max |T| = {dt:.2e}, max |dx| / r = {dx:.2e}, "
@@ -638,7 +631,7 @@ def test_pair_local_leaves_the_springs(tmp_path, cpe10):
                         ("local", "compute pl all pair/local p4 p8 p9\n"
                                   "dump dl all local 1 local.dump index c_pl[1] c_pl[2] c_pl[3]\n"
                                   "dump_modify dl format float %.17g")):
-        deck = FRICTION_PILE.format(data=cpe10, newton="on", materials="",
+        deck = FRICTION_PILE.format(data=cpe10, newton="on", materials="", scale=0.98,
                                     pair=friction_lines("granular", (ICE_WADA, ICE_WADA)),
                                     stats=extra, steps=100)
         run_deck(deck, tmp_path / name)
