@@ -5,8 +5,12 @@ them give pair aggjkr's and fix wall/aggjkr's forces and contacts to
 round-off: two grains driven through approach, compression, pull-off at
 delta_c and re-touch, a free collision, squeezed piles (monodisperse;
 polydisperse with two materials, i.e. mixing) with newton on and off on 1
-and 2 ranks, and grains at flat walls. Only where LAMMPS has the sub-model
-framework (2Aug2023 or newer)."""
+and 2 ranks, and grains at flat walls. With 'wada' (tangential, rolling,
+twisting) pair granular gives pair aggjkr tangential wada's forces and
+torques to round-off: each spring of two grains past its limit, two free
+grains tumbling, unlike radii, squeezed spinning piles (monodisperse, and
+polydisperse of two materials) with newton on and off. Only where LAMMPS
+has the sub-model framework (2Aug2023 or newer)."""
 import os
 import re
 import subprocess
