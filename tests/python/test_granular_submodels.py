@@ -650,6 +650,54 @@ def test_pair_local_leaves_the_springs(tmp_path, cpe10):
     assert roll.max() > 0.0 and twist.max() > 0.0
 
 
+def test_pile_wada_restart(tmp_path, cpe10):
+    """The springs survive a restart: 100 steps, write_restart, 100 more,
+    against read_restart (pair_style granular and pair_coeff given again:
+    pair granular of 4Feb2025 keeps no cutoff in restart files) and the
+    same 100 steps. Pairs come back in the order of a fresh neighbor list,
+    partners handed their negated springs where the order swapped."""
+    pair = friction_lines("granular", (ICE_WADA, ICE_WADA))
+    deck = FRICTION_PILE.format(data=cpe10, newton="on", materials="", scale=0.98, pair=pair,
+                                stats="", steps=100)
+    deck = deck.replace("write_dump all custom final.dump",
+                        "write_restart pile.restart\nrun 100\nwrite_dump all custom final.dump")
+    run_deck(deck, tmp_path / "through")
+    resumed = f"""
+units si
+atom_style sphere
+atom_modify map array
+boundary f f f
+fix mol all property/atom mol ghost yes
+read_restart {tmp_path / "through" / "pile.restart"}
+comm_modify vel yes
+timestep 1e-11
+neighbor 2e-8 bin
+neigh_modify delay 0 every 1 check yes
+{pair}
+fix nve all nve/sphere
+run 100
+write_dump all custom final.dump id x y z omegax omegay omegaz fx fy fz tqx tqy tqz modify format float %.17g
+"""
+    run_deck(resumed, tmp_path / "resumed")
+    # the control: the same resumed run with the restart's contact history
+    # dropped (a pair style without history in between deletes it)
+    dropped = resumed.replace(
+        "fix nve all nve/sphere\n",
+        "pair_style zero 3e-7 nocoeff\npair_coeff * *\nrun 0 post no\n"
+        f"{pair}fix nve all nve/sphere\n", 1)
+    run_deck(dropped, tmp_path / "dropped")
+    a = read_state(os.path.join(tmp_path / "through", "final.dump"))
+    g = read_state(os.path.join(tmp_path / "resumed", "final.dump"))
+    d = read_state(os.path.join(tmp_path / "dropped", "final.dump"))
+    df, dt = relative_difference(a[:, 7:], g[:, 7:])
+    cf, ct = relative_difference(a[:, 7:], d[:, 7:])
+    print(f"pile with friction across a restart: max |dF| / max |F| = {df:.2e}, "
+          f"max |dT| / max |T| = {dt:.2e} (history dropped: {cf:.2e}, {ct:.2e})")
+    assert np.abs(a[:, 10:13]).max() > 0.0
+    assert df < 1e-11 and dt < 1e-11
+    assert ct > 1e-3
+
+
 # ---------------------------------------------------------------- bad input
 
 BAD = """
