@@ -43,14 +43,17 @@ def lmp():
     inst.close()
 
 
-def grain_box(boundary="p p p", z=(-5e-7, 5e-7), grains=((0, 0, 0),), types=1, half=5e-7):
+def grain_box(boundary="p p p", z=(-5e-7, 5e-7), grains=((0, 0, 0),), types=1, half=5e-7,
+              newton=None):
     """The preamble the tests share: SI units, atom_style sphere, a box of
     2 half in x and y (and z as given), ice grains of r = 0.1 um and 1000
     kg/m^3 at the given centres (x, y, z) of type 1 or (type, x, y, z),
-    ghost velocities, timestep 10 ps, skin 20 nm. Values may be '{name}'
-    placeholders for str.format."""
-    lines = ["units si", "atom_style sphere", "atom_modify map array", f"boundary {boundary}",
-             f"region box block {-half} {half} {-half} {half} {z[0]} {z[1]}",
+    ghost velocities, timestep 10 ps, skin 20 nm; newton as given (before
+    the box, where LAMMPS takes it). Values may be '{name}' placeholders
+    for str.format."""
+    lines = ["units si", "atom_style sphere", "atom_modify map array", f"boundary {boundary}"]
+    lines += [f"newton {newton}"] if newton else []
+    lines += [f"region box block {-half} {half} {-half} {half} {z[0]} {z[1]}",
              f"create_box {types} box"]
     for g in grains:
         t, (x, y, zz) = (1, g) if len(g) == 3 else (g[0], g[1:])

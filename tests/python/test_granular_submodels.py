@@ -18,8 +18,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import (BIN, ICE_PAIR, ICE_WALL, LAMMPS_DATE, R_GRAIN, new_lammps, read_state,
-                      run_lmp)
+from conftest import (BIN, ICE_PAIR, ICE_WALL, LAMMPS_DATE, R_GRAIN, grain_box, new_lammps,
+                      read_state, run_lmp)
 
 pytestmark = pytest.mark.skipif(
     LAMMPS_DATE < 20230802,
@@ -106,22 +106,7 @@ def test_sub_models_are_registered():
 
 # ---------------------------------------------------------------- two grains
 
-TWO_GRAINS = """
-units si
-atom_style sphere
-atom_modify map array
-boundary p p p
-newton {newton}
-region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
-create_box 1 box
-create_atoms 1 single 0 0 0
-create_atoms 1 single {x2:.17g} 0 0
-set group all diameter 2e-7
-set group all density 1000
-comm_modify vel yes
-timestep 1e-11
-neighbor 2e-8 bin
-neigh_modify delay 0 every 1 check yes
+TWO_GRAINS = grain_box(grains=((0, 0, 0), ("{x2:.17g}", 0, 0)), newton="{newton}") + """
 {pair}
 group g1 id 1
 group g2 id 2
@@ -213,18 +198,18 @@ run 6000
 
 # ---------------------------------------------------------------- piles
 
-PILE = """
-units si
-atom_style sphere
-atom_modify map array
-boundary f f f
-newton {newton}
-fix mol all property/atom mol ghost yes
-read_data {data} fix mol NULL Molecules extra/atom/types 1
-comm_modify vel yes
-timestep 1e-11
-neighbor 2e-8 bin
-neigh_modify delay 0 every 1 check yes
+# the start of the pile decks: a CPE aggregate of aggjkr-build with a spare
+# type (polydisperse or a second material); after_read goes right after
+# read_data
+def pile_start(after_read=""):
+    return ("\nunits si\natom_style sphere\natom_modify map array\nboundary f f f\n"
+            "newton {newton}\nfix mol all property/atom mol ghost yes\n"
+            "read_data {data} fix mol NULL Molecules extra/atom/types 1\n" + after_read +
+            "comm_modify vel yes\ntimestep 1e-11\nneighbor 2e-8 bin\n"
+            "neigh_modify delay 0 every 1 check yes\n")
+
+
+PILE = pile_start() + """
 {poly}
 change_box all x scale {scale} y scale {scale} z scale {scale} remap
 {pair}
@@ -312,22 +297,8 @@ def test_pile_forces_and_contacts(tmp_path, cpe10, poly, newton, np_ranks):
 
 # ---------------------------------------------------------------- walls
 
-WALLS = """
-units si
-atom_style sphere
-atom_modify map array
-boundary p p f
-region box block -5e-7 5e-7 -5e-7 5e-7 0 1e-6
-create_box 1 box
-create_atoms 1 single -3e-7 0 {z1:.17g}
-create_atoms 1 single 0 -3e-7 {z2:.17g}
-create_atoms 1 single 3e-7 3e-7 {z3:.17g}
-set group all diameter 2e-7
-set group all density 1000
-comm_modify vel yes
-timestep 1e-11
-neighbor 2e-8 bin
-neigh_modify delay 0 every 1 check yes
+WALLS = grain_box("p p f", z=(0, 1e-6), grains=((-3e-7, 0, "{z1:.17g}"), (0, -3e-7, "{z2:.17g}"),
+                                              (3e-7, 3e-7, "{z3:.17g}"))) + """
 pair_style aggjkr
 pair_coeff 1 1 {ice}
 group g1 id 1
@@ -554,19 +525,7 @@ def test_two_grains_wada_unlike_radii(tmp_path):
     assert df < 1e-12 and dt < 1e-12
 
 
-FRICTION_PILE = """
-units si
-atom_style sphere
-atom_modify map array
-boundary f f f
-newton {newton}
-fix mol all property/atom mol ghost yes
-read_data {data} fix mol NULL Molecules extra/atom/types 1
-{materials}
-comm_modify vel yes
-timestep 1e-11
-neighbor 2e-8 bin
-neigh_modify delay 0 every 1 check yes
+FRICTION_PILE = pile_start("{materials}\n") + """
 change_box all x scale {scale} y scale {scale} z scale {scale} remap
 {pair}
 velocity all create 3e5 4928 dist gaussian loop geom
@@ -700,16 +659,7 @@ write_dump all custom final.dump id x y z omegax omegay omegaz fx fy fz tqx tqy 
 
 # ---------------------------------------------------------------- bad input
 
-BAD = """
-units si
-atom_style sphere
-region box block -5e-7 5e-7 -5e-7 5e-7 -5e-7 5e-7
-create_box 1 box
-create_atoms 1 single 0 0 0
-set group all diameter 2e-7
-set group all density 1000
-comm_modify vel yes
-neighbor 2e-8 bin
+BAD = grain_box() + """
 pair_style granular
 pair_coeff * * {coeff}
 """
