@@ -33,10 +33,12 @@ join_outputs() {
     if [ -f "$run/$f" ] && [ "$(grep -v -m1 '^#' "$run/$f")" != "$(grep -v -m1 '^#' "$before")" ]; then
       { cat "$before"; grep -v '^#' "$run/$f" || true; } > "$run/.$f.join"
       mv "$run/.$f.join" "$run/$f"
+      rm "$before"
     elif [ ! -f "$run/$f" ]; then
-      cp "$before" "$run/$f"
+      mv "$before" "$run/$f"    # one step: a kill leaves one file or the other
+    else
+      rm "$before"
     fi
-    rm "$before"
   done
 }
 

@@ -22,8 +22,10 @@ join_outputs .
 newest=$(newest_readable_restart . "$LMP")
 resume=""
 if [ -n "$newest" ]; then resume="-var restart $newest $(resume_outputs . "$LMP" "${newest##*.}")"; fi
-srun "$LMP" -in "$DECK" $VARS $resume -var walltime "$WALLTIME" -log "log.lammps.$SLURM_JOB_ID"
+rc=0
+srun "$LMP" -in "$DECK" $VARS $resume -var walltime "$WALLTIME" -log "log.lammps.$SLURM_JOB_ID" || rc=$?
 join_outputs .
+[ $rc -eq 0 ] || { echo "LAMMPS stopped with status $rc: see log.lammps.$SLURM_JOB_ID"; exit $rc; }
 
 # the deck prints this line when fix halt stopped it at phi_end
 if grep -q "Fix halt condition for fix-id stop met" "log.lammps.$SLURM_JOB_ID"; then

@@ -37,6 +37,8 @@ using namespace FixConst;
 using AggJKR::Contact;
 
 enum { BOTTOM = 0, TOP = 1 };
+// above any grain's radius: a type with no grain in the reduction
+static constexpr double BIG_RADIUS = 1.0e300;
 
 /* ---------------------------------------------------------------------- */
 
@@ -293,20 +295,18 @@ void FixWallAggJKR::init()
 
 /* ----------------------------------------------------------------------
    each grain's wall contact within the law's range (aggjkr_material.h):
-   a flat wall has R* = r and overlaps up to r
+   a flat wall has R* = r and overlaps up to r. resized: during a run, for
+   grains that fix adapt, pour or deposit changed
 ------------------------------------------------------------------------- */
 
-void FixWallAggJKR::check_contact_range()
+void FixWallAggJKR::check_contact_range(bool resized)
 {
   tagint outside = 0;    // the largest ID of a grain outside the range
   int outside_i = -1;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit) || !type_has_wall[atom->type[i]]) continue;
     const double r = atom->radius[i];
-    if (atom->tag[i] > outside &&
-        !AggJKR::contact_problem(wall_contact(atom->type[i], r), r, r,
-                                 frictional ? type_wall[atom->type[i]].roll_crit : 0.0)
-             .empty()) {
+    if (atom->tag[i] > outside && !wall_range_problem(atom->type[i], r).empty()) {
       outside = atom->tag[i];
       outside_i = i;
     }
@@ -323,12 +323,54 @@ void FixWallAggJKR::check_contact_range()
   MPI_Bcast(grain, 2, MPI_DOUBLE, who, world);
   const int type = (int) grain[0];
   const double r = grain[1];
-  const std::string why = AggJKR::contact_problem(
-      wall_contact(type, r), r, r, frictional ? type_wall[type].roll_crit : 0.0);
+  const std::string why = wall_range_problem(type, r);
+  if (resized)
+    error->all(FLERR,
+               "Fix wall/aggjkr {}: at step {} atom {} (type {}, radius {:.4g}), which fix adapt "
+               "resized or fix pour or fix deposit inserted, lies outside the contact law's "
+               "range at a wall ({}). Keep the grains' radii within the range of the run's "
+               "start, or change that fix",
+               id, update->ntimestep, outside_all, type, r, why);
   error->all(FLERR,
              "Fix wall/aggjkr {}: {}, for atom {} (type {}, radius {:.4g}) at a wall. Check the "
              "materials' units and the grains' diameters",
              id, why, outside_all, type, r);
+}
+
+std::string FixWallAggJKR::wall_range_problem(int type, double r) const
+{
+  return AggJKR::contact_problem(wall_contact(type, r), r, r,
+                                 frictional ? type_wall[type].roll_crit : 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   grains that fix adapt resized (any step) or fix pour or fix deposit
+   inserted (at a reneighboring) may lie outside the range checked at
+   setup. A flat wall's range is worst at a type's smallest radius (a0/r,
+   xi_r_crit/r) or its largest (overlap r in delta0 ~ r^(1/3)): those two
+   per type, one reduction; the grain is named only when one fails
+------------------------------------------------------------------------- */
+
+void FixWallAggJKR::check_changed_radii()
+{
+  if (!adapting && !(inserting && neighbor->ago == 0)) return;
+  const int ntypes = atom->ntypes;
+  std::vector<double> local(2 * (ntypes + 1), BIG_RADIUS), all(2 * (ntypes + 1));
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = atom->type[i];
+    if (!(atom->mask[i] & groupbit) || !type_has_wall[t]) continue;
+    local[2 * t] = MIN(local[2 * t], atom->radius[i]);
+    local[2 * t + 1] = MIN(local[2 * t + 1], -atom->radius[i]);
+  }
+  MPI_Allreduce(local.data(), all.data(), 2 * (ntypes + 1), MPI_DOUBLE, MPI_MIN, world);
+  for (int t = 1; t <= ntypes; t++) {
+    if (all[2 * t] == BIG_RADIUS) continue;
+    if (!wall_range_problem(t, all[2 * t]).empty() ||
+        !wall_range_problem(t, -all[2 * t + 1]).empty()) {
+      check_contact_range(true);
+      return;
+    }
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -362,7 +404,7 @@ void FixWallAggJKR::setup(int /*vflag*/)
     check_contacts_restored();
   }
   checked_start = true;
-  check_contact_range();
+  check_contact_range(false);
   check_damping_step();
   apply_walls(false);
 }
@@ -614,7 +656,7 @@ void FixWallAggJKR::post_force(int /*vflag*/)
 {
   // a step of the run: the grains moved on by dt, and so does the wall
   elapsed_time += update->dt;
-  if (adapting || (inserting && neighbor->ago == 0)) check_contact_range();
+  check_changed_radii();
   apply_walls(true);
 }
 

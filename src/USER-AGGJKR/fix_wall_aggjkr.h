@@ -168,7 +168,9 @@ class FixWallAggJKR : public Fix {
   void reduce();
   void apply_walls(bool step_taken);
   void check_grains_inside();
-  void check_contact_range();
+  void check_contact_range(bool resized);
+  void check_changed_radii();
+  std::string wall_range_problem(int type, double radius) const;
   void check_damping_step();
   void check_contacts_restored();
 };

@@ -55,6 +55,8 @@ GranSubModNormalAggJKR::GranSubModNormalAggJKR(GranularModel *gm, LAMMPS *lmp) :
   mixed = 0;
   c = AggJKR::Contact{};
   c_reff = -1.0;
+  roll_crit = 0.0;
+  roll_crit_known = false;
   y = y_delta = felastic = 0.0;
   damp = 0.0;    // no damping coefficient of its own: damping aggjkr has C_D
 }
@@ -124,6 +126,35 @@ void GranSubModNormalAggJKR::set_contact(double reff)
   if (reff == c_reff) return;
   c = AggJKR::make_contact(reff, estar, gamma, 0.0);
   c_reff = reff;
+  // grains of another size than those pulloff_distance() was asked about
+  // (pair granular asks for the largest of each type pair only): the
+  // law's range of each new R*, on the rank that evaluates the contact
+  const std::string why = range_problem(c, reff, gm->radi, gm->radj);
+  if (!why.empty())
+    error->one(FLERR, "Granular normal model aggjkr: {}, for the contact of grains of radii "
+               "{:.4g} and {:.4g}", why, gm->radi, gm->radj);
+}
+
+/* ----------------------------------------------------------------------
+   the law's range for a contact of effective radius reff and constants
+   contact (aggjkr_material.h),
+   as pair aggjkr checks it, with rolling wada also its xi_r_crit against R*
+------------------------------------------------------------------------- */
+
+std::string GranSubModNormalAggJKR::range_problem(const AggJKR::Contact &contact, double reff,
+                                                  double radi, double radj)
+{
+  return AggJKR::contact_problem(contact, reff, radi + radj, rolling_critical_displacement());
+}
+
+double GranSubModNormalAggJKR::rolling_critical_displacement()
+{
+  if (!roll_crit_known) {
+    const auto *rolling = dynamic_cast<GranSubModRollingWada *>(gm->rolling_model);
+    roll_crit = rolling ? rolling->critical_displacement() : 0.0;
+    roll_crit_known = true;
+  }
+  return roll_crit;
 }
 
 /* ----------------------------------------------------------------------
@@ -153,14 +184,10 @@ double GranSubModNormalAggJKR::pulloff_distance(double radi, double radj)
   const double reff = (radi == 0.0 || radj == 0.0) ? radi + radj
                                                    : AggJKR::reduced_radius(radi, radj);
   const AggJKR::Contact contact = AggJKR::make_contact(reff, estar, gamma, 0.0);
-  // the law's range for these grains (aggjkr_material.h), as pair aggjkr
-  // checks it: pair granular asks here in init_one on every rank, fix
-  // wall/gran/region per grain on its owner, hence error->one
-  // with rolling wada also its xi_r_crit against R*, as pair aggjkr
-  // tangential wada checks it
-  const auto *rolling = dynamic_cast<GranSubModRollingWada *>(gm->rolling_model);
-  const double roll_crit = rolling ? rolling->critical_displacement() : 0.0;
-  const std::string why = AggJKR::contact_problem(contact, reff, radi + radj, roll_crit);
+  // the law's range for these grains: pair granular asks here in init_one
+  // on every rank, fix wall/gran/region per grain on its owner, hence
+  // error->one
+  const std::string why = range_problem(contact, reff, radi, radj);
   if (!why.empty())
     error->one(FLERR, "Granular normal model aggjkr: {}, for grains of radii {:.4g} and {:.4g}",
                why, radi, radj);

@@ -37,6 +37,8 @@ GranSubModStyle(wada,GranSubModTwistingWada,TWISTING);
 #include "aggjkr_tangential_law.h"
 #include "gran_sub_mod_damping.h"
 #include "gran_sub_mod_normal.h"
+
+#include <string>
 #include "gran_sub_mod_rolling.h"
 #include "gran_sub_mod_tangential.h"
 #include "gran_sub_mod_twisting.h"
@@ -75,6 +77,12 @@ namespace Granular_NS {
     AggJKR::Contact c;
     double c_reff, y, y_delta, felastic;
     void set_contact(double reff);
+    // xi_r_crit of rolling wada, 0 without it (found once: the framework
+    // does not change its sub-models after construction)
+    double roll_crit;
+    bool roll_crit_known;
+    double rolling_critical_displacement();
+    std::string range_problem(const AggJKR::Contact &, double reff, double radi, double radj);
   };
 
   /* ---------------------------------------------------------------------- */

@@ -427,7 +427,7 @@ double PairAggJKR::init_one(int i, int j)
     const double rmin[2] = {type_rmin[i] < BIG ? type_rmin[i] : type_rmax[i],
                             type_rmin[j] < BIG ? type_rmin[j] : type_rmax[j]};
     const double rmax[2] = {type_rmax[i], type_rmax[j]};
-    check_contact_range(i, j, rmin, rmax);
+    check_contact_range(i, j, rmin, rmax, false);
     cut = type_rmax[i] + type_rmax[j] - c.delta_c;
     if (frictional()) {
       if (roll_crit_ij[i][j] <= 0.0)
@@ -453,7 +453,8 @@ double PairAggJKR::init_one(int i, int j)
    small) would hang the run in LAMMPS's binning and communication
 ------------------------------------------------------------------------- */
 
-void PairAggJKR::check_contact_range(int i, int j, const double *rmin, const double *rmax)
+void PairAggJKR::check_contact_range(int i, int j, const double *rmin, const double *rmax,
+                                     bool resized)
 {
   for (const double ri : {rmin[0], rmax[0]})
     for (const double rj : {rmin[1], rmax[1]}) {
@@ -461,25 +462,32 @@ void PairAggJKR::check_contact_range(int i, int j, const double *rmin, const dou
       const std::string why =
           AggJKR::contact_problem(pair_contact(i, j, ri, rj), rstar, ri + rj,
                                   frictional() ? roll_crit_ij[i][j] : 0.0);
-      if (!why.empty())
+      if (why.empty()) continue;
+      if (resized)
         error->all(FLERR,
-                   "Pair aggjkr: {}, for grains of types {} {} with radii {:.4g} and {:.4g}. "
-                   "Check the material's units (the file's UNITS tag, or SI) and the grains' "
-                   "diameters",
-                   why, i, j, ri, rj);
+                   "Pair aggjkr: at step {} grains of types {} {} with radii {:.4g} and {:.4g}, "
+                   "which fix adapt resized or fix pour or fix deposit inserted, lie outside "
+                   "the contact law's range ({}). Keep the grains' radii within the range of "
+                   "the run's start, or change that fix",
+                   update->ntimestep, i, j, ri, rj, why);
+      error->all(FLERR,
+                 "Pair aggjkr: {}, for grains of types {} {} with radii {:.4g} and {:.4g}. "
+                 "Check the material's units (the file's UNITS tag, or SI) and the grains' "
+                 "diameters",
+                 why, i, j, ri, rj);
     }
 }
 
 /* ----------------------------------------------------------------------
    grains that fix adapt resized (any step) or fix pour or fix deposit
    inserted (at a reneighboring) may lie outside the sizes init_one()
-   checked: the law's range for the radii present now
+   checked: the law's range for the radii present now, and (fix adapt)
+   none larger than the cutoff was set for. One reduction per such step.
 ------------------------------------------------------------------------- */
 
 void PairAggJKR::check_changed_radii()
 {
   if (!adapting && !(inserting && neighbor->ago == 0)) return;
-  if (adapting) check_radii_within_cutoff();
   const int ntypes = atom->ntypes;
   // per type the smallest radius and the largest one negated: one MIN reduction
   std::vector<double> local(2 * (ntypes + 1), BIG), all(2 * (ntypes + 1));
@@ -489,12 +497,17 @@ void PairAggJKR::check_changed_radii()
     local[2 * t + 1] = MIN(local[2 * t + 1], -atom->radius[i]);
   }
   MPI_Allreduce(local.data(), all.data(), 2 * (ntypes + 1), MPI_DOUBLE, MPI_MIN, world);
+  for (int t = 1; t <= ntypes; t++)
+    if (all[2 * t] < BIG && -all[2 * t + 1] > type_rmax[t]) {
+      check_radii_within_cutoff();    // names the grain that grew
+      break;
+    }
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
       if (!style_pair[i * (ntypes + 1) + j] || all[2 * i] == BIG || all[2 * j] == BIG) continue;
       const double rmin[2] = {all[2 * i], all[2 * j]};
       const double rmax[2] = {-all[2 * i + 1], -all[2 * j + 1]};
-      check_contact_range(i, j, rmin, rmax);
+      check_contact_range(i, j, rmin, rmax, true);
     }
 }
 

@@ -191,7 +191,8 @@ class PairAggJKR : public Pair {
   AggJKR::Tangential tangential_of(int, int, const AggJKR::Contact &, double, double) const;
   void check_friction_setup();
   void check_timestep();
-  void check_contact_range(int, int, const double *rmin, const double *rmax);
+  // resized: during a run, for grains fix adapt, pour or deposit changed
+  void check_contact_range(int, int, const double *rmin, const double *rmax, bool resized);
   void find_uniform_type();
   void check_changed_radii();
   void check_radii_within_cutoff();

@@ -726,3 +726,21 @@ def test_bad_wada(coeff, needle):
         lmp.commands_string(BAD.format(coeff=coeff))
     assert needle in str(err.value), str(err.value)
     lmp.close()
+
+
+def test_xi_r_crit_past_small_grains_is_refused(tmp_path):
+    """pair granular asks the normal model about the largest grains of a
+    type only (pulloff_distance in init_one): two 0.04 um grains of the
+    same type, R* = 1e-8 m, are checked at their contact. xi_r_crit = 3e-8
+    m passes the 0.1 um grain's R* with them (3.3e-8) but not theirs, as
+    pair aggjkr refuses it."""
+    deck = BAD.format(coeff=f"{GOOD} tangential wada rolling wada 3e-8 twisting wada")
+    deck = deck.replace("create_atoms 1 single 0 0 0\n",
+                        "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 2.5e-7 0 0\n"
+                        "create_atoms 1 single 2.5e-7 3.9e-8 0\n")
+    deck = deck.replace("set group all diameter 2e-7\n",
+                        "set group all diameter 2e-7\nset atom 2*3 diameter 4e-8\n")
+    rc, out = run_lmp(deck + "fix nve all nve/sphere\nrun 10\n", str(tmp_path))
+    assert rc != 0
+    assert "xi_r_crit = 3e-08 > reduced radius R* = 1e-08" in out, out[-2000:]
+    assert "for the contact of grains of radii 2e-08 and 2e-08" in out

@@ -114,6 +114,40 @@ def test_resume_continues_the_straight_run(pile10, tmp_path, tangential):
         assert np.abs(wa - wb).max() < 1e-9 * np.abs(wa).max()
 
 
+def test_join_outputs_after_a_kill_at_any_point(tmp_path):
+    """join_outputs (tools/resume.sh) puts the rows set aside before a
+    resume back in front, whatever a kill left: the fresh file with a few
+    rows or none, no fresh file yet, the join already written but the
+    rows set aside not yet removed; and a second call changes nothing."""
+    head = "# Time-averaged data\n# TimeStep v_t\n"
+    before = head + "".join(f"{s} {s}\n" for s in range(0, 600, 100))
+    after = head + "600 600\n700 700\n"
+    whole = before + "600 600\n700 700\n"
+    cases = {"fresh rows": (after, whole), "fresh, no rows yet": (head, before),
+             "no fresh file": (None, before), "joined, not cleaned": (whole, whole)}
+    for name, (fresh, expect) in cases.items():
+        d = tmp_path / name.replace(" ", "_").replace(",", "")
+        d.mkdir()
+        (d / "compression.txt.before").write_text(before)
+        if fresh is not None:
+            (d / "compression.txt").write_text(fresh)
+        for _ in range(2):
+            resume_tools("join_outputs", d)
+            assert (d / "compression.txt").read_text() == expect, name
+            assert not (d / "compression.txt.before").exists(), name
+
+
+def test_fresh_files_on_a_resume_by_hand_are_refused(pile10, tmp_path):
+    """-var fmode file on a resume would overwrite the outputs unless
+    tools/resume.sh set them aside: the deck stops and says so."""
+    rc, out = run_deck(tmp_path, np_ranks=1, data=pile10, steps=100)
+    assert rc == 0, out
+    kept = (tmp_path / "compression.txt").read_text()
+    rc, out = run_deck(tmp_path, np_ranks=1, steps=100, restart="pile.restart.100", fmode="file")
+    assert rc != 0 and "would overwrite compression.txt" in out, out[-2000:]
+    assert (tmp_path / "compression.txt").read_text() == kept
+
+
 def test_restart_of_another_deck_is_refused(pile10, tmp_path):
     lmp = new_lammps()
     lmp.commands_string(f"""

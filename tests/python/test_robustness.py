@@ -162,6 +162,7 @@ fix shrink all adapt 1 atom diameter v_d reset no
 run 4
 """, TINY_RANGE)
     assert ("Pair aggjkr" if where == "pair" else "at a wall") in text
+    assert "at step 2" in text and "which fix adapt resized" in text
 
 
 @pytest.mark.parametrize("where", ["pair", "wall"])
@@ -182,6 +183,7 @@ fix nve all nve
 run 10
 """, TINY_RANGE)
     assert ("Pair aggjkr" if where == "pair" else "at a wall") in text
+    assert "or fix deposit inserted" in text
 
 
 def test_deposited_grains_of_a_new_type_touch(tmp_path):
