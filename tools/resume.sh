@@ -60,6 +60,13 @@ resume_outputs() {
 # newer one it cannot read is renamed FILE.incomplete, with a message.
 newest_readable_restart() {
   local run=$1 lmp=$2 f
+  # a LAMMPS that cannot start here (an MPI stack that allows it only under
+  # srun or mpirun) would make every file look unreadable
+  if ! OMP_NUM_THREADS=1 "$lmp" -h > /dev/null 2>&1; then
+    echo "resume: $lmp does not start here (a wrong path, or an MPI stack that runs it only" \
+      "under srun or mpirun), so the restart files cannot be checked; run this where it starts" >&2
+    return 1
+  fi
   for f in $(ls "$run" | grep -E '^pile\.restart\.[0-9]+$' | sort -t. -k3 -nr); do
     if OMP_NUM_THREADS=1 "$lmp" -nocite -log none -screen none -var f "$run/$f" \
         -in <(echo 'read_restart ${f}') > /dev/null 2>&1; then

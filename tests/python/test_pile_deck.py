@@ -137,6 +137,18 @@ def test_join_outputs_after_a_kill_at_any_point(tmp_path):
             assert not (d / "compression.txt.before").exists(), name
 
 
+def test_restart_files_are_kept_when_lammps_cannot_start(tmp_path):
+    """A LAMMPS that does not start where the resume check runs (a wrong
+    path, an MPI stack that needs srun) must not make every restart file
+    look cut short and set it aside: the check stops and says so."""
+    (tmp_path / "pile.restart.600").write_text("a restart file")
+    script = f'. "{ROOT}/tools/resume.sh"; newest_readable_restart "$1" /bin/false'
+    res = subprocess.run(["bash", "-c", script, "resume", str(tmp_path)], capture_output=True,
+                         text=True)
+    assert res.returncode != 0 and "does not start here" in res.stderr, res.stderr
+    assert (tmp_path / "pile.restart.600").exists()
+
+
 def test_fresh_files_on_a_resume_by_hand_are_refused(pile10, tmp_path):
     """-var fmode file on a resume would overwrite the outputs unless
     tools/resume.sh set them aside: the deck stops and says so."""
