@@ -9,7 +9,7 @@ import tempfile
 import numpy as np
 import pytest
 
-from conftest import (BIN, ICE_FILE, ICE_WALL, R_GRAIN, force_on, grain_box, needs_lammps,
+from conftest import (BIN, ICE_FILE, ICE_PAIR, ICE_WALL, R_GRAIN, force_on, grain_box, needs_lammps,
                       new_lammps, run_lmp)
 from test_robustness import raises
 
@@ -63,6 +63,25 @@ def small_pile(tmp_path):
     subprocess.run([os.path.join(BIN, "aggjkr-build"), "pile", "--n-agg", "8", "--r-agg", "10",
                     "--box", "5", "--seed", "2", "--out", out], check=True, capture_output=True)
     return out
+
+
+def test_two_grain_example_settles_at_delta0(tmp_path):
+    """examples/two-grain as its README runs it: the grains stick and come
+    to rest at the equilibrium compression delta0 with no force; the
+    energy balance is constant once the contact has formed, and its one
+    error, at the snap-in (the force jumps from 0 to -(8/9) F_c at touch),
+    is first order: below F_c v dt (F_c = 4.71e-8 N, v = 1 m/s, dt = 1e-11 s)."""
+    deck = os.path.join(ROOT, "examples", "two-grain", "in.two-grain")
+    rc, out = run_lmp(f"include {deck}\n", str(tmp_path), 1, ["-var", "potentials", POTENTIALS])
+    assert rc == 0, out[-2000:]
+    head = out.index("Step")
+    rows = np.array([[float(x) for x in l.split()] for l in
+                     out[head:out.index("Loop time", head)].splitlines()[1:]])
+    step, delta, force, etot = rows[:, 0], rows[:, 2], rows[:, 3], rows[:, 8]
+    assert delta[-1] == pytest.approx(1.0, abs=1e-6) and abs(force[-1]) < 1e-12 * ICE_PAIR.Fc
+    formed = step >= 3000
+    assert np.ptp(etot[formed]) < 1e-6 * etot[0]
+    assert abs(etot[-1] - etot[0]) < ICE_PAIR.Fc * 1.0 * 1e-11
 
 
 def test_pile_deck_squeezes_at_constant_speed_to_phi_end(tmp_path):
