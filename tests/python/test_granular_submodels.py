@@ -18,8 +18,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import (BIN, ICE_PAIR, ICE_WALL, LAMMPS_DATE, R_GRAIN, grain_box, new_lammps,
-                      read_state, run_lmp)
+from conftest import (BIN, ICE_PAIR, ICE_WALL, LAMMPS_DATE, POTENTIALS, R_GRAIN, ROOT,
+                      grain_box, new_lammps, read_state, run_lmp)
 
 pytestmark = pytest.mark.skipif(
     LAMMPS_DATE < 20230802,
@@ -74,9 +74,9 @@ def read_local(path):
     return np.loadtxt(lines[last + 9:last + 9 + n], ndmin=2).reshape(n, -1)
 
 
-def run_deck(deck, workdir, np_ranks=1):
+def run_deck(deck, workdir, np_ranks=1, args=()):
     os.makedirs(workdir, exist_ok=True)
-    rc, out = run_lmp(deck, str(workdir), np_ranks)
+    rc, out = run_lmp(deck, str(workdir), np_ranks, args)
     assert rc == 0, out[-3000:]
     return out
 
@@ -744,3 +744,27 @@ def test_xi_r_crit_past_small_grains_is_refused(tmp_path):
     assert rc != 0
     assert "xi_r_crit = 3e-08 > reduced radius R* = 1e-08" in out, out[-2000:]
     assert "for the contact of grains of radii 2e-08 and 2e-08" in out
+
+
+@pytest.mark.parametrize("gap", [0, 8])
+def test_cylinder_example_squeezes_against_its_walls(tmp_path, gap):
+    """examples/cylinder-compression, short: a 10 r aggregate squeezed by
+    3 r at tau = 1e-6 s. The piston and the floor hold grains at the end;
+    the side holds grains in a can of the aggregate's radius (gap 0) and
+    none in one 8 r wider, which the aggregate never reaches."""
+    data = tmp_path / "cpe10.data"
+    subprocess.run([os.path.join(BIN, "aggjkr-build"), "cpe", "--r-agg", "10", "--seed", "1",
+                    "--out", str(data)], check=True, capture_output=True)
+    deck = os.path.join(ROOT, "examples", "cylinder-compression", "in.cylinder-compression")
+    args = ["-var", "data", str(data), "-var", "ragg", "10", "-var", "tau", "1e-6", "-var", "gap",
+            str(gap), "-var", "dmax", "3", "-var", "every", "500", "-var", "potentials",
+            POTENTIALS]
+    run_deck(f"include {deck}\n", tmp_path, args=args)
+    rows = np.loadtxt(tmp_path / "piston.csv", delimiter=",", skiprows=1)
+    delta, on_piston, on_floor, on_side = rows[:, 1], rows[:, 5], rows[:, 6], rows[:, 7]
+    assert delta[-1] == pytest.approx(3 * R_GRAIN, rel=0.02)
+    assert on_piston[-1] > 0 and on_floor[-1] > 0
+    if gap == 0:
+        assert on_side[-1] > 0 and np.abs(rows[:, 4]).max() > 0
+    else:
+        assert not on_side.any() and not rows[:, 4].any()
