@@ -74,9 +74,9 @@ PAIR_COEFF_NAMES = {3 + i: w for i, w in enumerate(MATERIAL_WORDS)}
 MATERIAL_NAMES = {1 + i: w for i, w in enumerate(MATERIAL_WORDS)}
 WALL_NAMES = {12 + i: w for i, w in enumerate(MATERIAL_WORDS)}
 BUILDER = {
-    "cpe": ["cpe", "--r-agg", "8", "--radius", "1e-7", "--phi-agg", "0.5", "--seed", "3"],
+    "cpe": ["cpe", "--r-agg", "10", "--radius", "1e-7", "--phi-agg", "0.5", "--seed", "3"],
     "rbd": ["rbd", "--n-spheres", "5", "--r-agg", "8", "--box", "6", "--seed", "3"],
-    "pile": ["pile", "--n-agg", "3", "--r-agg", "8", "--box", "6", "--phi-agg", "0.5",
+    "pile": ["pile", "--n-agg", "3", "--r-agg", "10", "--box", "6", "--phi-agg", "0.5",
              "--radius", "1e-7", "--seed", "3", "--density", "1000", "--E", "7e9",
              "--nu", "0.25", "--gamma", "0.1"],
 }
