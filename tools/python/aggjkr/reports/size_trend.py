@@ -105,9 +105,16 @@ def report(groups, singles, outdir, params=None):
         vals = [x["c2"] for r in rows if r["r"] == size for x in r["runs"]]
         pooled.append((size,) + single_aggregate.mean_sd(vals)[:2])
     lines += [""]
-    if len(sizes) >= 2:
+    # a size whose piles have not reached stage 2 has no c2: not a point
+    missing = [q[0] for q in pooled if not np.isfinite(q[1])]
+    pooled = [q for q in pooled if np.isfinite(q[1])]
+    if missing:
+        lines += [f"No c2 at {', '.join(f'{m:g} r' for m in missing)} (no rows at phi_str "
+                  f"{pile_model.STAGE2_WINDOW[0]}-{pile_model.STAGE2_WINDOW[1]}): not in the "
+                  "trend.", ""]
+    if len(pooled) >= 2:
         f = power_fit([q[0] for q in pooled], [q[1] for q in pooled], [q[2] for q in pooled])
-        lines += [f"Power law c2 = exp(a) r_agg^b over {len(sizes)} sizes "
+        lines += [f"Power law c2 = exp(a) r_agg^b over {len(pooled)} sizes "
                   f"({', '.join(f'{q[0]:g} r' for q in pooled)}): b = {f['b']:.2f} ± "
                   f"{f['b_sd']:.2f}; c2 would reach {PAPER_C2} at r_agg = {f['r12']:.3g} r "
                   f"(1-sigma {f['r12_lo']:.3g}-{f['r12_hi']:.3g} r)."]
@@ -130,7 +137,7 @@ def report(groups, singles, outdir, params=None):
                     mfc="none", capsize=3, label=f"{r['label']} (own structure)")
         series[r["label"]] = (r["r"], r["c2"][0])
     ax.plot([32, 64], [PAPER_C2, PAPER_C2], "k*", ms=10, label="paper: 1.2 (32 r, 64 r)")
-    if len(sizes) >= 2:
+    if len(pooled) >= 2:
         xs = np.linspace(min(sizes) * 0.9, 70, 100)
         ax.plot(xs, np.exp(f["a"]) * xs ** f["b"], "k:", lw=1, label="power-law fit")
     ax.set_xscale("log")
