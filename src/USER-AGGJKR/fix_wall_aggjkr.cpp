@@ -37,8 +37,6 @@ using namespace FixConst;
 using AggJKR::Contact;
 
 enum { BOTTOM = 0, TOP = 1 };
-// above any grain's radius: a type with no grain in the reduction
-static constexpr double BIG_RADIUS = 1.0e300;
 
 /* ---------------------------------------------------------------------- */
 
@@ -354,19 +352,11 @@ std::string FixWallAggJKR::wall_range_problem(int type, double r) const
 void FixWallAggJKR::check_changed_radii()
 {
   if (!adapting && !(inserting && neighbor->ago == 0)) return;
-  const int ntypes = atom->ntypes;
-  std::vector<double> local(2 * (ntypes + 1), BIG_RADIUS), all(2 * (ntypes + 1));
-  for (int i = 0; i < atom->nlocal; i++) {
-    const int t = atom->type[i];
-    if (!(atom->mask[i] & groupbit) || !type_has_wall[t]) continue;
-    local[2 * t] = MIN(local[2 * t], atom->radius[i]);
-    local[2 * t + 1] = MIN(local[2 * t + 1], -atom->radius[i]);
-  }
-  MPI_Allreduce(local.data(), all.data(), 2 * (ntypes + 1), MPI_DOUBLE, MPI_MIN, world);
-  for (int t = 1; t <= ntypes; t++) {
-    if (all[2 * t] == BIG_RADIUS) continue;
-    if (!wall_range_problem(t, all[2 * t]).empty() ||
-        !wall_range_problem(t, -all[2 * t + 1]).empty()) {
+  std::vector<double> rmin, rmax;
+  PairAggJKR::radius_extremes(lmp, groupbit, rmin, rmax);
+  for (int t = 1; t <= atom->ntypes; t++) {
+    if (!type_has_wall[t] || rmax[t] == 0.0) continue;
+    if (!wall_range_problem(t, rmin[t]).empty() || !wall_range_problem(t, rmax[t]).empty()) {
       check_contact_range(true);
       return;
     }

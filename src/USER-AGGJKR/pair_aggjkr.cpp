@@ -489,25 +489,46 @@ void PairAggJKR::check_changed_radii()
 {
   if (!adapting && !(inserting && neighbor->ago == 0)) return;
   const int ntypes = atom->ntypes;
-  // per type the smallest radius and the largest one negated: one MIN reduction
-  std::vector<double> local(2 * (ntypes + 1), BIG), all(2 * (ntypes + 1));
-  for (int i = 0; i < atom->nlocal; i++) {
-    const int t = atom->type[i];
-    local[2 * t] = MIN(local[2 * t], atom->radius[i]);
-    local[2 * t + 1] = MIN(local[2 * t + 1], -atom->radius[i]);
-  }
-  MPI_Allreduce(local.data(), all.data(), 2 * (ntypes + 1), MPI_DOUBLE, MPI_MIN, world);
+  std::vector<double> rmin, rmax;
+  radius_extremes(lmp, 1, rmin, rmax);    // group all
   for (int t = 1; t <= ntypes; t++)
-    if (all[2 * t] < BIG && -all[2 * t + 1] > type_rmax[t]) {
+    if (rmax[t] > type_rmax[t]) {
       check_radii_within_cutoff();    // names the grain that grew
       break;
     }
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
-      if (!style_pair[i * (ntypes + 1) + j] || all[2 * i] == BIG || all[2 * j] == BIG) continue;
-      const double rmin[2] = {all[2 * i], all[2 * j]};
-      const double rmax[2] = {-all[2 * i + 1], -all[2 * j + 1]};
-      check_contact_range(i, j, rmin, rmax, true);
+      if (!style_pair[i * (ntypes + 1) + j] || rmax[i] == 0.0 || rmax[j] == 0.0) continue;
+      const double lo[2] = {rmin[i], rmin[j]}, hi[2] = {rmax[i], rmax[j]};
+      check_contact_range(i, j, lo, hi, true);
+    }
+}
+
+/* ----------------------------------------------------------------------
+   per atom type the smallest and the largest radius of the grains of a
+   group on all ranks (rmax 0 for a type with none); one reduction
+------------------------------------------------------------------------- */
+
+void PairAggJKR::radius_extremes(LAMMPS *lmp, int groupbit, std::vector<double> &rmin,
+                                 std::vector<double> &rmax)
+{
+  const Atom *atom = lmp->atom;
+  const int n = atom->ntypes + 1;
+  // the smallest radius and the largest one negated: one MIN reduction
+  std::vector<double> local(2 * n, BIG), all(2 * n);
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const int t = atom->type[i];
+    local[2 * t] = MIN(local[2 * t], atom->radius[i]);
+    local[2 * t + 1] = MIN(local[2 * t + 1], -atom->radius[i]);
+  }
+  MPI_Allreduce(local.data(), all.data(), 2 * n, MPI_DOUBLE, MPI_MIN, lmp->world);
+  rmin.assign(n, BIG);
+  rmax.assign(n, 0.0);
+  for (int t = 0; t < n; t++)
+    if (all[2 * t] < BIG) {
+      rmin[t] = all[2 * t];
+      rmax[t] = -all[2 * t + 1];
     }
 }
 

@@ -84,6 +84,10 @@ class PairAggJKR : public Pair {
   // the run's one pair aggjkr (or aggjkr/omp), nullptr if there is none;
   // several instances under pair_style hybrid stop the run, naming 'who'
   static PairAggJKR *instance(class LAMMPS *, const std::string &who);
+  // per atom type the smallest and largest radius of a group's grains on
+  // all ranks (rmax 0 where a type has none); collective
+  static void radius_extremes(class LAMMPS *, int groupbit, std::vector<double> &rmin,
+                              std::vector<double> &rmax);
   // normal force (JKR elastic + damping) of grains i and j in contact, at
   // d = x_i - x_j, over the distance: the force on i is fpair d
   double contact_fpair(int i, int j, double dx, double dy, double dz) const;
