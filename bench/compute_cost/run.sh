@@ -1,13 +1,15 @@
 #!/bin/bash
 # Time a pile run with and without the aggregate computes (every 1000 steps).
-#   bench/compute_cost/run.sh [LMP] [N_AGG] [R_AGG_IN_r]   (defaults: build/bin/lmp 40 12)
+#   bench/compute_cost/run.sh [N_AGG] [R_AGG_IN_r]   (defaults: 40 12)
+# AGGJKR_BIN: the build to time (default build/bin)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
-lmp=${1:-$top/build/bin/lmp}
-nagg=${2:-40}
-ragg=${3:-12}
-build=${AGGJKR_BUILD:-$top/build/bin/aggjkr-build}
+bin=${AGGJKR_BIN:-$top/build/bin}
+lmp=$bin/lmp
+nagg=${1:-40}
+ragg=${2:-12}
+build=$bin/aggjkr-build
 tmp=$(mktemp -d)
 "$build" pile --n-agg "$nagg" --r-agg "$ragg" --box 6 --seed 1 --out "$tmp/pile.data"
 ragg_m=$(awk -v n="$ragg" 'BEGIN {printf "%.6e", n * 1e-7}')

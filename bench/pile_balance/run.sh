@@ -21,7 +21,8 @@ ragg=${2:?r_agg in grain radii}
 steps=${3:-2000}
 shift 3 2>/dev/null || shift $#
 ranks=${*:-2 4 8}
-lmp=${LMP:-$top/build/bin/lmp}
+bin=${AGGJKR_BIN:-$top/build/bin}   # the build to time (lmp, aggjkr-build)
+lmp=$bin/lmp
 static=$(mktemp)
 cat > "$static" <<DECK
 read_restart \${restart}

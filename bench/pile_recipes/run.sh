@@ -9,11 +9,12 @@ here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 np=${NP:-2}
 steps=${STEPS:-20}
-lmp=${LMP:-$top/build/bin/lmp}
+bin=${AGGJKR_BIN:-$top/build/bin}   # the build to time (lmp, aggjkr-build)
+lmp=$bin/lmp
 printf "%6s %10s %8s %10s %14s %16s\n" r_agg grains steps loop_s core-us/a-s MB/rank
 for ragg in ${*:-16 32}; do
   w=$(mktemp -d)
-  "$top/build/bin/aggjkr-build" pile --n-agg 200 --r-agg "$ragg" --seed 1 --out "$w/pile.data" > /dev/null
+  "$bin/aggjkr-build" pile --n-agg 200 --r-agg "$ragg" --seed 1 --out "$w/pile.data" > /dev/null
   (cd "$w" && OMP_NUM_THREADS=1 stdbuf -o0 mpirun --allow-run-as-root -np "$np" "$lmp" -nocite \
     -log log.lammps -in "$top/examples/pile-compression/in.pile-compression" -var data pile.data \
     -var ragg "$ragg" -var steps "$steps" -var every 10 -var snapshots 100000000 \

@@ -16,7 +16,8 @@ file=$(readlink -f "${2:?file}")
 ragg=${3:?r_agg in grain radii}
 steps=${4:-5000}
 layouts=${5:-"1x1 2x1 1x2 1x1"}
-lmp=${LMP:-$top/build/bin/lmp}
+bin=${AGGJKR_BIN:-$top/build/bin}   # the build to time (lmp, aggjkr-build)
+lmp=$bin/lmp
 . "$top/tools/launch.sh"
 case "$mode" in
   --restart) source_var=(-var restart "$file") ;;

@@ -4,7 +4,8 @@
 #   bench/rate_bias/run.sh RUNDIR STEP RAGG TAU_RUN TAU PHI_END [NP]
 # e.g. bench/rate_bias/run.sh run12 2000000 12 2.5e-5 7.5e-5 0.40
 # AGGJKR_DECK_VARS: further -var settings of the run, e.g. "-var tangential
-# wada" for a frictional run, "-var dt 1e-11" for one made with that dt
+# wada" for a frictional run, "-var dt 1e-11" for one made with that dt.
+# AGGJKR_BIN: the build to run (default build/bin)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
@@ -13,7 +14,7 @@ step=$2; ragg=$3; tau_run=$4; tau=$5; phi_end=$6; np=${7:-2}
 . "$top/tools/launch.sh"; set_launch "$np"
 need_restart rate_bias "$run" "$step"
 w=$(mktemp -d)
-(cd "$w" && OMP_NUM_THREADS=1 stdbuf -o0 "${launch[@]}" "$top/build/bin/lmp" \
+(cd "$w" && OMP_NUM_THREADS=1 stdbuf -o0 "${launch[@]}" "${AGGJKR_BIN:-$top/build/bin}/lmp" \
   -nocite -log log.lammps -in "$here/in.rate_bias" -var restart "$run/pile.restart.$step" \
   -var ragg "$ragg" -var tau_run "$tau_run" -var tau "$tau" -var phi_end "$phi_end" ${AGGJKR_DECK_VARS:-} \
   -var potentials "$top/potentials" > screen.txt 2>&1) || { tail -5 "$w/screen.txt"; exit 1; }
