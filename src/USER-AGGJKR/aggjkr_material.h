@@ -60,6 +60,21 @@ inline std::string material_problem(const Material &m)
   return why.str();
 }
 
+// Why a material's (or a mixed pair's) critical rolling displacement cannot
+// serve Wada's friction (tangential wada, the granular rolling model wada),
+// as a phrase; empty if it can. A valid material may carry xi_r_crit = 0
+// (none given: frictionless runs need none), so this is asked only where
+// friction is on; each caller adds where the value goes in its own syntax.
+inline std::string friction_problem(double roll_crit)
+{
+  if (roll_crit > 0.0) return std::string();
+  std::ostringstream why;
+  why << "xi_r_crit = " << roll_crit
+      << " must be > 0 for Wada's friction (the critical rolling displacement; Wada et al. "
+         "2007 use 8e-10 m for ice)";
+  return why.str();
+}
+
 // Why a contact of reduced radius Rstar, compressed by at most max_overlap
 // (the sum of the radii for two grains, the radius at a flat wall), is
 // outside what the law describes, as a phrase; empty if it is not. Each

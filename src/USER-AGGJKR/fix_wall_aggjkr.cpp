@@ -224,10 +224,13 @@ void FixWallAggJKR::init()
     error->all(FLERR,
                "Fix wall/aggjkr tangential wada needs per-atom angular velocity and torque: use "
                "'atom_style sphere'");
-  if (frictional && own_material() && wall_material[0].roll_crit <= 0.0)
-    error->all(FLERR,
-               "Fix wall/aggjkr tangential wada needs the critical rolling displacement: give "
-               "'material E nu gamma C_D xi_r_crit'");
+  if (frictional && own_material()) {
+    const std::string problem = AggJKR::friction_problem(wall_material[0].roll_crit);
+    if (!problem.empty())
+      error->all(FLERR,
+                 "Fix wall/aggjkr tangential wada: {}; give 'material E nu gamma C_D xi_r_crit'",
+                 problem);
+  }
   if (!own_material()) {
     if (!pair)
       error->all(FLERR,
@@ -239,19 +242,22 @@ void FixWallAggJKR::init()
     for (int i = 0; i < atom->nlocal; i++)
       if (atom->mask[i] & groupbit) local[atom->type[i]] = 1;
     MPI_Allreduce(local.data(), used.data(), atom->ntypes + 1, MPI_INT, MPI_MAX, world);
-    for (int t = 1; t <= atom->ntypes; t++)
-      if (used[t] && !pair->type_material(t))
+    for (int t = 1; t <= atom->ntypes; t++) {
+      if (!used[t]) continue;
+      if (!pair->type_material(t))
         error->all(FLERR,
                    "Fix wall/aggjkr needs the material of atom type {} (grains of the fix "
                    "group have it): set pair_coeff {} {} of pair aggjkr or give the fix "
                    "'material E nu gamma C_D'",
                    t, t, t);
-      else if (used[t] && frictional && pair->type_material(t)->roll_crit <= 0.0)
+      const std::string problem =
+          frictional ? AggJKR::friction_problem(pair->type_material(t)->roll_crit) : "";
+      if (!problem.empty())
         error->all(FLERR,
-                   "Fix wall/aggjkr tangential wada needs the critical rolling displacement "
-                   "xi_r_crit of atom type {}: the sixth column of the material file or "
-                   "pair_coeff's fifth value",
-                   t);
+                   "Fix wall/aggjkr tangential wada, atom type {}: {}; add it as the sixth "
+                   "column of the material file or pair_coeff's fifth value",
+                   t, problem);
+    }
   }
   adapting = inserting = false;
   for (int ifix = 0; ifix < modify->nfix; ifix++) {

@@ -407,13 +407,9 @@ void GranSubModRollingWada::coeffs_to_local()
   // the material rules' check of xi_r_crit (on the paper's ice otherwise)
   AggJKR::Material m = AggJKR::ICE;
   m.roll_crit = coeffs[0];
-  const std::string problem = AggJKR::material_problem(m);
-  if (!problem.empty()) error->all(FLERR, "Granular rolling model wada xi_r_crit: {}", problem);
-  if (!(m.roll_crit > 0.0))
-    error->all(FLERR,
-               "Granular rolling model wada: critical rolling displacement xi_r_crit = {} must "
-               "be > 0 (Wada et al. 2007 use 8 A)",
-               m.roll_crit);
+  std::string problem = AggJKR::material_problem(m);
+  if (problem.empty()) problem = AggJKR::friction_problem(m.roll_crit);
+  if (!problem.empty()) error->all(FLERR, "Granular rolling model wada: {}", problem);
   roll_crit = m.roll_crit;
 }
 

@@ -430,12 +430,12 @@ double PairAggJKR::init_one(int i, int j)
     check_contact_range(i, j, rmin, rmax, false);
     cut = type_rmax[i] + type_rmax[j] - c.delta_c;
     if (frictional()) {
-      if (roll_crit_ij[i][j] <= 0.0)
+      const std::string problem = AggJKR::friction_problem(roll_crit_ij[i][j]);
+      if (!problem.empty())
         error->all(FLERR,
-                   "Pair aggjkr tangential wada needs the critical rolling displacement "
-                   "xi_r_crit of types {} {}: add it as the sixth column of the material file "
-                   "('name E nu gamma C_D xi_r_crit', e.g. 8e-10 m for ice) or to pair_coeff",
-                   i, j);
+                   "Pair aggjkr tangential wada, types {} {}: {}; add it as the sixth column "
+                   "of the material file ('name E nu gamma C_D xi_r_crit') or to pair_coeff",
+                   i, j, problem);
       fixed_tangential[i][j] = fixed_tangential[j][i] =
           pair_tangential(i, j, type_rmax[i], type_rmax[j]);
     }

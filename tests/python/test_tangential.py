@@ -311,7 +311,7 @@ SIZED = "set group all diameter 2e-7\nset group all density 1000"
     ("atomic", "mass 1 4e-18", "tangential wada", "* * {ice} ice", "atom_style sphere"),
     ("sphere", SIZED, "tangential wada", "1 1 7e9 0.25 0.1 0.7", "xi_r_crit"),
     # 0 is 'none given', which tangential wada cannot use
-    ("sphere", SIZED, "tangential wada", "1 1 7e9 0.25 0.1 0.7 0", "needs the critical rolling"),
+    ("sphere", SIZED, "tangential wada", "1 1 7e9 0.25 0.1 0.7 0", "xi_r_crit = 0 must be > 0"),
     ("sphere", SIZED, "tangential wada", "1 1 7e9 0.25 0.1 0.7 -8e-10", "must be >= 0"),
     # finite, but past the grains' size (the geometric mean of 1e300 overflows)
     ("sphere", SIZED, "tangential wada", "1 1 7e9 0.25 0.1 0.7 1e-6", "> reduced radius"),

@@ -249,6 +249,11 @@ run {steps}
     ("f", 5e-7, "* * {ice} ice", "zhi 9e-7", 0, "needs zlo and zhi"),
     ("f", 5e-7, "* * {ice} ice", "zlo 0 zhi 9e-7 material 7e9 0.25 0.1 0.7 -8e-10", 0,
      "must be >= 0"),
+    # friction needs xi_r_crit > 0: of the wall's own material, or of the grains' type
+    ("f", 5e-7, "* * {ice} ice", "zlo 0 zhi 9e-7 tangential wada material 7e9 0.25 0.1 0.7", 0,
+     "wada: xi_r_crit = 0 must be > 0"),
+    ("f", 5e-7, "1 1 7e9 0.25 0.1 0.7", "zlo 0 zhi 9e-7 tangential wada", 0,
+     "atom type 1: xi_r_crit = 0 must be > 0"),
     # a valid material that the grains' size puts outside the law (aggjkr_material.h)
     ("f", 5e-7, "* * {ice} ice", "zlo 0 zhi 9e-7 material 0.25 0.25 0.1 0.7", 0,
      "> reduced radius"),
