@@ -127,3 +127,45 @@ def test_ranks_times_threads_above_the_node(tmp_path):
     assert f"2 ranks x {cores} OpenMP threads on node" in out and f"it has {cores}" in out, (rc, out)
     rc, out = run_cores(tmp_path, cores, "check_cores bogus")
     assert rc != 0 and "check_cores" in out
+
+
+WALL_DECK = aggregates_preamble(pair="zero 2e-7").replace("pair_coeff * * {ice} ice",
+                                                          "pair_coeff * *") + """
+# the bottom wall 1 nm into the lowest grain, the top one at the top grain
+fix walls all wall/aggjkr zlo $(bound(all,zmin)-1e-7+1e-9:%.17g) zhi $(zhi:%.17g) &
+    squeeze exp 2e-7 material 7e9 0.25 0.1 0.7168
+fix nve all nve
+timestep 2e-11
+info fixes out log
+run 0
+write_dump all custom start.dump id fx fy fz modify format float %.17g
+run 300
+write_dump all custom end.dump id x y z vx vy vz fx fy fz modify format float %.17g
+print "CONTACTS $(f_walls[14]) $(f_walls[15])"
+"""
+
+
+def test_threaded_wall_gives_each_grain_the_same_force(tmp_path, pile10):
+    """fix wall/aggjkr/omp splits the grains over threads, and each grain's
+    wall force is computed by one thread alone: so a run under the walls
+    only (pair zero) gives bit-identical per-grain forces and trajectories;
+    only the wall's sums (its vector) are added in another order."""
+    states = {}
+    for name, threads in (("plain", 0), ("omp", 2)):
+        d = tmp_path / name
+        d.mkdir()
+        (d / "in.deck").write_text(WALL_DECK.format(data=pile10))
+        cmd = ["stdbuf", "-o0", LMP, "-nocite", "-in", "in.deck", "-log", "log.lammps"]
+        if threads:
+            cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
+        res = subprocess.run(cmd, cwd=d, capture_output=True, text=True,
+                             env=dict(os.environ, OMP_NUM_THREADS="1"))
+        assert res.returncode == 0, res.stdout + res.stderr
+        contacts = [float(w) for w in res.stdout.split("CONTACTS ")[1].split()[:2]]
+        states[name] = (contacts, read_state(str(d / "start.dump")), read_state(str(d / "end.dump")),
+                        (d / "log.lammps").read_text())
+    assert "style = wall/aggjkr/omp" in states["omp"][3]
+    # grains touch both walls, and the threaded wall found the same contacts
+    assert min(states["plain"][0]) > 0 and states["omp"][0] == states["plain"][0]
+    assert np.array_equal(states["omp"][1], states["plain"][1])
+    assert np.array_equal(states["omp"][2], states["plain"][2])
