@@ -4,10 +4,11 @@
    compute chunk/atom, normally 'molecule'), with positions unwrapped by
    image flags so an aggregate spanning a periodic boundary stays whole,
    for the package's aggregate computes. The sums of compute com/chunk and
-   vcm/chunk, not those computes: one pass and one reduction give masses,
-   centres and velocities together with the check that every grain is in
-   an aggregate (com/chunk skips such grains silently), where the computes
-   would take two internal computes per aggregate compute and a third pass.
+   vcm/chunk, not those computes, for the check that every grain is in an
+   aggregate (com/chunk skips such grains silently), made in the same pass
+   and reduction as masses, centres and velocities. Not for speed: a whole
+   agg/contact evaluation costs what com/chunk and vcm/chunk alone do
+   (doc/performance.md, compute_cost).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_AGGJKR_AGGREGATES_H
