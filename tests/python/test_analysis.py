@@ -248,14 +248,14 @@ def test_committed_csv_gz_reads_as_its_plain_text(tmp_path):
     read to the same values, and the run's fit is the same from either."""
     import gzip
     from conftest import ROOT
-    from aggjkr.reports import single_aggregate
+    from aggjkr.analysis.single import summarize
     packed = os.path.join(ROOT, "examples", "single-aggregate", "results", "tau1e-4",
                           "r32-s1.csv.gz")
     plain = tmp_path / "r32-s1.csv"
     with gzip.open(packed, "rb") as g:
         plain.write_bytes(g.read())
     _same(readers.read_csv(packed), readers.read_csv(str(plain)))
-    a, b = single_aggregate.summarize(packed), single_aggregate.summarize(str(plain))
+    a, b = summarize(packed), summarize(str(plain))
     assert (a.k, a.F_max, a.Z_end) == (b.k, b.F_max, b.Z_end)
 
 
@@ -433,6 +433,7 @@ def test_section4_table_and_scaling_figure(tmp_path):
     """Runs drawn from the section-4 law with known k and F_max (1% noise):
     the fits return them, the means and sds are numpy's, a run that ends on
     its linear branch shows no F_max, and the figure draws the paper's laws."""
+    from aggjkr.analysis.single import name_of, summarize
     from aggjkr.reports import single_aggregate
     truth = {(16, 1): (2.4, 1.3e-6), (16, 2): (2.8, 1.1e-6), (32, 1): (5.5, 5.0e-6),
              (32, 2): (5.1, 4.6e-6)}
@@ -445,7 +446,7 @@ def test_section4_table_and_scaling_figure(tmp_path):
     p = tmp_path / "r32-s3.csv"
     _write_run(p, 5.3, 5e-6, 32 * r, 0.9e-6, seed=3)
     paths.append(str(p))
-    runs = [single_aggregate.summarize(p) for p in paths]
+    runs = [summarize(p) for p in paths]
     by = {(x.r_agg_r, x.seed): x for x in runs}
     for key, (k, F) in truth.items():
         assert by[key].k == pytest.approx(k, rel=0.02)
@@ -468,7 +469,7 @@ def test_section4_table_and_scaling_figure(tmp_path):
     x, y = fig.series["paper: 5 µN $\\times\\ (r_{\\rm agg}/32r)^2$"]
     np.testing.assert_allclose(y, 5.0 * (x / 32) ** 2, rtol=1e-12)
     with pytest.raises(ValueError, match="r_agg and seed"):
-        single_aggregate.name_of(str(tmp_path / "force.csv"))
+        name_of(str(tmp_path / "force.csv"))
 
 
 def test_force_curves_figure_draws_every_seed_with_the_mean_fit(tmp_path):
@@ -476,6 +477,7 @@ def test_force_curves_figure_draws_every_seed_with_the_mean_fit(tmp_path):
     curve, the law at the seeds' mean k and F_max, and the paper's law; the
     CLI writes one per r_agg; runs of two r_agg in one figure are refused."""
     from aggjkr.cli import main
+    from aggjkr.analysis.single import summarize
     from aggjkr.reports import single_aggregate
     truth = {1: (2.4, 1.3e-6), 2: (2.8, 1.1e-6), 3: (2.6, 1.2e-6)}
     paths = []
@@ -483,7 +485,7 @@ def test_force_curves_figure_draws_every_seed_with_the_mean_fit(tmp_path):
         p = tmp_path / f"r16-s{seed}.csv"
         _write_run(p, k, F, 16 * r, 1.5e-6, seed=seed)
         paths.append(str(p))
-    runs = [single_aggregate.summarize(p) for p in paths]
+    runs = [summarize(p) for p in paths]
     fig = single_aggregate.force_curves_figure(str(tmp_path / "c.png"), runs)
     assert "Fig. 19" in fig.titles[0]
     for seed in truth:
@@ -497,7 +499,7 @@ def test_force_curves_figure_draws_every_seed_with_the_mean_fit(tmp_path):
     _write_run(other, 5.0, 5e-6, 32 * r, 2e-6, seed=1)
     with pytest.raises(ValueError, match="one r_agg"):
         single_aggregate.force_curves_figure(str(tmp_path / "d.png"),
-                                             runs + [single_aggregate.summarize(str(other))])
+                                             runs + [summarize(str(other))])
     out = tmp_path / "curves"
     assert main(["section4", *paths, str(other), "--out", str(tmp_path / "s.png"),
                  "--curves", str(out)]) == 0

@@ -1,13 +1,15 @@
 # SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
-"""aggjkr.pile_model: pile runs against the model, on runs written from
-known curves (test_pile_report's writers) whose pressures are set multiples
-of the model's, and on single-aggregate curves of a known force law."""
+"""aggjkr.analysis.pile_model (and pile-report's model_summary): pile runs
+against the model, on runs written from known curves (test_pile_report's
+writers) whose pressures are set multiples of the model's, and on
+single-aggregate curves of a known force law."""
 import numpy as np
 import pytest
 
 from aggjkr.io import pile_run
 from aggjkr.physics import model
-from aggjkr.reports import pile_model
+from aggjkr.analysis import pile_model
+from aggjkr.reports.pile_report import model_summary
 from test_pile_report import R_AGG, curve_rows, make_run
 
 P = model.DEFAULT
@@ -96,7 +98,7 @@ def test_comparison_and_implied_c2(tmp_path):
     # geometric mean of 2 and 3, times the paper's c2 = 1.2
     assert c["c2"].values["c2"] == pytest.approx(1.2 * np.sqrt(6), rel=1e-3)
     assert c["c2_own"] == pytest.approx(1.2 * np.sqrt(6), rel=1e-3)
-    text = "\n".join(pile_model.summary(runs, law))
+    text = "\n".join(model_summary(runs, law))
     assert "| 1 | " in text and "(2) |" in text
     assert f"{1.2 * np.sqrt(6):.3g}" in text
 

@@ -5,13 +5,14 @@ r_agg and seed, the change friction makes, and the force curves of each
 pair in one figure."""
 import numpy as np
 
-from . import plots, single_aggregate
+from ..analysis.single import mean_sd, name_of, summarize, tau_label
+from . import plots
 
 
 def _matched(first, second, params=None):
     """{(r_agg, seed): (SingleAggregateRun of first, of second)} for the keys both lists have."""
-    a = {single_aggregate.name_of(p): single_aggregate.summarize(p, params) for p in first}
-    b = {single_aggregate.name_of(p): single_aggregate.summarize(p, params) for p in second}
+    a = {name_of(p): summarize(p, params) for p in first}
+    b = {name_of(p): summarize(p, params) for p in second}
     both = sorted(set(a) & set(b))
     if not both:
         raise ValueError("no two runs of the same r_agg and seed "
@@ -56,7 +57,7 @@ def same_tau_pairs(first, second, params=None):
         upto = min(a.delta_end, b.delta_end)
 
         def cut(run):   # only the longer run is fitted again, over the common range
-            return run if run.delta_end <= upto else single_aggregate.summarize(run.path, params, upto)
+            return run if run.delta_end <= upto else summarize(run.path, params, upto)
         out.append((ra, s, cut(a), cut(b)))
     return out
 
@@ -210,7 +211,7 @@ def same_tau_table(matched, at=1.0e-6):
 
 
 def _mean(values, scale=1.0):
-    m, sd, n = single_aggregate.mean_sd(values)
+    m, sd, n = mean_sd(values)
     if n == 0:
         return "-"
     return f"{m * scale:.3g}" + (f" ± {sd * scale:.2g}" if np.isfinite(sd) else "") + \
@@ -263,7 +264,7 @@ def figure(out, matched, labels=("frictionless", "tangential wada"),
                 top.plot(d["delta_wall"] * 1e6, d["F_top"] * 1e6, style, color=colour, lw=1,
                          label=f"seed {s}, {label}")
                 bottom.plot(d["delta_wall"] * 1e6, d["Z_agg"], style, color=colour, lw=1)
-        top.set_title(f"r_agg = {ra} r, {single_aggregate.tau_label([m[2] for m in matched if m[0] == ra])}",
+        top.set_title(f"r_agg = {ra} r, {tau_label([m[2] for m in matched if m[0] == ra])}",
                       fontsize=9)
         top.set_ylabel(r"$F_{\rm top}$ (µN)")
         bottom.set_ylabel(r"$\langle Z_{\rm agg}\rangle$")
@@ -277,7 +278,7 @@ def figure(out, matched, labels=("frictionless", "tangential wada"),
 
 def _friction(a):
     matched = pairs(a.without, a.with_)
-    print(f"{single_aggregate.tau_label([m[2] for m in matched])} (from the rows)")
+    print(f"{tau_label([m[2] for m in matched])} (from the rows)")
     print(table(matched))
     print(failure_table(matched))
     print(f"wrote {figure(a.out, matched)}")
@@ -285,14 +286,14 @@ def _friction(a):
 
 def _friction_rate(a):
     matched = rate_pairs(a.slow, a.fast)
-    print(f"slow: {single_aggregate.tau_label([m[2] for m in matched])} (from the rows)")
+    print(f"slow: {tau_label([m[2] for m in matched])} (from the rows)")
     print(rate_table(matched))
 
 
 def _friction_compare(a):
     matched = same_tau_pairs(a.first, a.second)
     print(f"first: {a.labels[0]}; second: {a.labels[1]}; "
-          f"{single_aggregate.tau_label([m[2] for m in matched])} (from the rows)")
+          f"{tau_label([m[2] for m in matched])} (from the rows)")
     print(same_tau_table(matched))
     if a.out:
         print(f"wrote {figure(a.out, matched, a.labels, f'{a.labels[0]} and {a.labels[1]}')}")

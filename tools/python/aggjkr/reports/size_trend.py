@@ -15,9 +15,12 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from ..analysis.pile import squeeze_tau
+from ..analysis.pile_model import (STAGE2_WINDOW, ForceLaw, comparison, force_bins,
+                                   implied_constants)
+from ..analysis.single import mean_sd
 from ..io.pile_run import PileRun
 from ..physics import model
-from . import pile_model, plots, single_aggregate
+from . import plots
 
 PAPER_C2 = 1.2                 # the paper's, from its 32 r and 64 r piles
 PHI_STR = (0.8, 1.0, 1.2)      # stage-2 pressures compared across sizes
@@ -26,10 +29,10 @@ BINS = ((3, 6), (6, 10))       # delta_agg bins (grain radii) of F_agg / law
 
 def per_run(run, law):
     """c2, c2_own, F_agg / law per BINS and P at PHI_STR of one pile."""
-    c = pile_model.implied_constants([run], law)
+    c = implied_constants([run], law)
     bins = {(round(a / law.params.r), round(b / law.params.r)): med / lf
-            for a, b, n, med, q1, q3, lf in pile_model.force_bins([run], law) if lf > 0}
-    rows = {r["s0"]: r for r in pile_model.comparison([run], law)}
+            for a, b, n, med, q1, q3, lf in force_bins([run], law) if lf > 0}
+    rows = {r["s0"]: r for r in comparison([run], law)}
     return dict(c2=c["c2"].values["c2"] if "c2" in c else np.nan,
                 c2_own=c.get("c2_own", np.nan),
                 bins={k: bins.get(k, np.nan) for k in BINS},
@@ -65,14 +68,14 @@ def report(groups, singles, outdir, params=None):
     os.makedirs(outdir, exist_ok=True)
     rows = []
     for label, (r_r, dirs) in groups.items():
-        law = pile_model.ForceLaw(r_r * p.r, singles.get(r_r, ()), p)
+        law = ForceLaw(r_r * p.r, singles.get(r_r, ()), p)
         runs = [per_run(PileRun(d, require_all=False), law) for d in dirs]
-        ms = lambda key: single_aggregate.mean_sd(x[key] for x in runs)
+        ms = lambda key: mean_sd(x[key] for x in runs)
         rows.append(dict(label=label, r=r_r, n=len(runs), runs=runs, law=law,
                          c2=ms("c2"), c2_own=ms("c2_own"),
-                         bins={k: single_aggregate.mean_sd(x["bins"][k] for x in runs)
+                         bins={k: mean_sd(x["bins"][k] for x in runs)
                                for k in BINS},
-                         P={s0: single_aggregate.mean_sd(x["P"][s0] for x in runs)
+                         P={s0: mean_sd(x["P"][s0] for x in runs)
                             for s0 in PHI_STR},
                          tau=sorted({x["tau"] for x in runs})))
     pm = lambda m: f"{m[0]:.3g}" + (f" ± {m[1]:.2g}" if np.isfinite(m[1]) else "")
@@ -103,14 +106,14 @@ def report(groups, singles, outdir, params=None):
     pooled = []
     for size in sizes:
         vals = [x["c2"] for r in rows if r["r"] == size for x in r["runs"]]
-        pooled.append((size,) + single_aggregate.mean_sd(vals)[:2])
+        pooled.append((size,) + mean_sd(vals)[:2])
     lines += [""]
     # a size whose piles have not reached stage 2 has no c2: not a point
     missing = [q[0] for q in pooled if not np.isfinite(q[1])]
     pooled = [q for q in pooled if np.isfinite(q[1])]
     if missing:
         lines += [f"No c2 at {', '.join(f'{m:g} r' for m in missing)} (no rows at phi_str "
-                  f"{pile_model.STAGE2_WINDOW[0]}-{pile_model.STAGE2_WINDOW[1]}): not in the "
+                  f"{STAGE2_WINDOW[0]}-{STAGE2_WINDOW[1]}): not in the "
                   "trend.", ""]
     if len(pooled) >= 2:
         f = power_fit([q[0] for q in pooled], [q[1] for q in pooled], [q[2] for q in pooled])
