@@ -19,14 +19,13 @@ files; a row that appears twice (a job killed after its last restart file,
 then resumed from it) is kept once, the later copy.
 """
 import glob
-import gzip
 import os
 import re
 import warnings
 
 import numpy as np
 
-from .readers import FormatError, read_ave_time, read_ave_time_vector
+from .readers import FormatError, open_text, read_ave_time, read_ave_time_vector, rows
 
 CURVE_COLUMNS = ("step", "time", "L_z", "phi", "P_top", "P_bottom", "Z_str", "delta_agg",
                  "V_tra", "V_rot", "V_ch", "Z", "Z_agg", "V_rot_rigid", "sigma_zz")
@@ -104,14 +103,10 @@ def read_section(path):
     return _vector_blocks(path, ("row", "z", "phi_sect"))
 
 
-def _open(path):
-    return gzip.open(path, "rt") if path.endswith(".gz") else open(path)
-
-
 def read_dump(path):
     """All blocks of a LAMMPS text dump (custom or local, optionally .gz):
     [(step, box (3x2 array), {column: array})]."""
-    with _open(_need(path)) as f:
+    with open_text(_need(path)) as f:
         lines = f.read().splitlines()
     out, k = [], 0
     while k < len(lines):
@@ -128,12 +123,11 @@ def read_dump(path):
         if len(body) != n:
             raise FormatError(f"{path}: step {step} has {len(body)} of {n} rows (truncated)")
         try:
-            parsed = [[float(v) for v in l.split()] for l in body]
-        except ValueError:
-            raise FormatError(f"{path}: step {step}: a row that is not numbers (truncated?)")
-        if any(len(r) != len(cols) for r in parsed):
-            raise FormatError(f"{path}: step {step}: a row without {len(cols)} values (truncated?)")
-        a = np.array(parsed).reshape(n, len(cols))
+            a = rows(path, body) if n else np.empty((0, len(cols)))
+        except FormatError as e:
+            raise FormatError(f"{e} (step {step}; truncated?)") from None
+        if a.shape != (n, len(cols)):
+            raise FormatError(f"{path}: step {step}: rows without {len(cols)} values (truncated?)")
         out.append((step, box, {c: a[:, j] for j, c in enumerate(cols)}))
         k += 9 + n
     if not out:
@@ -163,10 +157,10 @@ def read_forces(directory):
     path = os.path.join(directory, "forces.txt")
     if not os.path.exists(path):
         return None, {}
-    rows = [[float(x) for x in l.split()] for l in open(path) if l.strip() and l[0] != "#"]
-    if not rows or any(len(r) != len(FORCES_TXT_COLUMNS) for r in rows):
+    with open(path) as f:
+        a = rows(path, f)
+    if not len(a) or a.shape[1] != len(FORCES_TXT_COLUMNS):
         raise FormatError(f"{path}: rows do not match the columns {FORCES_TXT_COLUMNS}")
-    a = np.array(rows)
     a = a[np.argsort(a[:, 0], kind="stable")]
     table = {n: a[:, k] for k, n in enumerate(FORCES_TXT_COLUMNS)}
     dumps = {}

@@ -3,6 +3,7 @@
 files, fix ave/time files. Each takes the file gzip-compressed as well (a
 name ending in .gz), as examples/*/results commit the large ones."""
 import gzip
+import warnings
 
 import numpy as np
 
@@ -46,6 +47,20 @@ def read_log(path):
     return blocks
 
 
+def rows(path, lines, **options):
+    """np.loadtxt of the lines (comment and blank lines skipped) as a 2-d
+    array; no rows give shape (0, 0), a row of another width or a word that
+    is not a number a FormatError."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)    # "input contained no data"
+        try:
+            a = np.loadtxt(lines, comments="#", ndmin=2, **options)
+        except ValueError as e:
+            # (numpy's hint after ';' is about usecols, not about the file)
+            raise FormatError(f"{path}: {str(e).split(';')[0]}") from None
+    return a if a.size else np.empty((0, 0))
+
+
 def read_csv(path, required=()):
     """A comma-separated file with a header line (fix print ... title): dict of arrays."""
     with open_text(path) as f:
@@ -53,17 +68,11 @@ def read_csv(path, required=()):
         if not header or "," not in header:
             raise FormatError(f"{path}: no comma-separated header line")
         cols = header.lstrip("#").strip().split(",")
-        rows = []
-        for n, line in enumerate(f, start=2):
-            if not line.strip() or line.startswith("#"):
-                continue
-            w = line.strip().split(",")
-            if len(w) != len(cols):
-                raise FormatError(f"{path}:{n}: {len(w)} columns, header has {len(cols)}")
-            rows.append([float(x) for x in w])
-    if not rows:
+        a = rows(path, f, delimiter=",")
+    if not len(a):
         raise FormatError(f"{path}: no data rows")
-    a = np.array(rows)
+    if a.shape[1] != len(cols):
+        raise FormatError(f"{path}: {a.shape[1]} columns, header has {len(cols)}")
     out = {c: a[:, k] for k, c in enumerate(cols)}
     missing = [c for c in required if c not in out]
     if missing:
@@ -79,16 +88,17 @@ def read_ave_time(path):
     if len(comments) < 2:
         raise FormatError(f"{path}: not a fix ave/time file")
     cols = comments[-1].lstrip("#").split()
-    rows = [[float(x) for x in l.split()] for l in lines if l.strip() and not l.startswith("#")]
-    if not rows or any(len(r) != len(cols) for r in rows):
+    a = rows(path, lines)
+    if not len(a) or a.shape[1] != len(cols):
         raise FormatError(f"{path}: rows do not match the columns {cols}")
-    a = np.array(rows)
     return {c: a[:, k] for k, c in enumerate(cols)}
 
 
 def read_ave_time_vector(path):
     """A fix ave/time file in mode vector (e.g. c_cont[*], c_sect[*]): a list of
-    (timestep, dict column -> array over rows), one entry per output."""
+    (timestep, dict column -> array over rows), one entry per output.
+    Hand-written: each block's 'timestep rows' line is narrower than its
+    rows, which one np.loadtxt cannot split."""
     with open_text(path) as f:
         lines = f.read().splitlines()
     comments = [l for l in lines if l.startswith("#")]
