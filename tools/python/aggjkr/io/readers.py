@@ -18,7 +18,8 @@ def open_text(path):
 
 
 def read_log(path):
-    """All thermo blocks of a LAMMPS log: a list of dicts column -> array."""
+    """All thermo blocks of a LAMMPS log: a list of dicts column -> array.
+    Not lammps.formats.LogFile: it needs lammps, reads no .gz, loses a killed run's block."""
     with open_text(path) as f:
         lines = f.read().splitlines()
     blocks, i = [], 0
