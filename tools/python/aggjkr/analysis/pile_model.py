@@ -7,6 +7,7 @@ runs imply (implied_constants), and the force between aggregates measured
 in the pile against the law per delta_agg bin (force_bins). pile-report and
 size-trend print and draw them."""
 import numpy as np
+from scipy.stats import gmean
 
 from ..physics import fit, model
 from .pile import rows_near, wall_pressure, wall_speed
@@ -128,7 +129,7 @@ def implied_constants(runs, law):
         out["c2"] = fit.fit_c2(s2, P2, law.r_agg, p)
         ok = np.isfinite(own) & (own > 0)
         if ok.sum() >= 2:
-            out["c2_own"] = float(np.exp(np.mean(np.log(own[ok]))))
+            out["c2_own"] = float(gmean(own[ok]))
     s3, P3 = np.concatenate(s3), np.concatenate(P3)
     if len(s3) >= 2:
         out["c3"] = fit.fit_c3(s3, P3, law.r_agg, p)

@@ -141,6 +141,7 @@ def _scale_factor(P, M, name):
     ok = np.isfinite(M) & (M > 0) & (P > 0)
     if ok.sum() < 2:
         raise ValueError(f"need at least 2 points where the {name} formula is positive")
+    # not scipy.stats.gmean: the error needs these logs anyway, and gmean(P / M) differs by 1-2 ulp
     r = np.log(P[ok]) - np.log(M[ok])
     return np.exp(r.mean()), np.exp(r.mean()) * r.std(ddof=1) / np.sqrt(ok.sum())
 
