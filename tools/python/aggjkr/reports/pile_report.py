@@ -664,7 +664,8 @@ def fig_rotation(path, runs, law):
 
 
 MODEL_FIGURES = {"model_stages": fig_stages, "aggregate_force": fig_aggregate_force,
-                 "contact_stress": fig_contact_stress, "energy": fig_energy, "rotation": fig_rotation}
+                 "contact_stress": fig_contact_stress, "energy": fig_energy,
+                 "rotation": fig_rotation}
 
 
 
