@@ -2,8 +2,9 @@
 """What examples/pile-compression writes, read back and checked (the
 numbers measured on it are aggjkr.analysis.pile).
 
-Files of a run directory (all but compression.txt are optional for load(),
-pile-report needs them all):
+Files of a run directory (all but compression.txt are optional for
+PileRun(directory, require_all=False); PileRun(directory), as pile-report
+reads its run, needs them all and a snapshot):
 
     compression.txt   fix ave/time: step, time, L_z, phi, P_top, P_bottom,
                       <Z_str>, <delta_agg>, V_tra,RMS, V_rot,RMS, V_ch, <Z>, <Z_agg>
