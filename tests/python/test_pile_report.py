@@ -2,7 +2,9 @@
 """pile-report and its readers (aggjkr.pile) on run directories written in
 the deck's file formats from known curves, so that every number of the
 report has an independent expected value; and on broken directories."""
+import glob
 import os
+import shutil
 
 import numpy as np
 import pytest
@@ -276,6 +278,42 @@ def test_bad_run_directory_writes_nothing(tmp_path, damage, capsys):
     assert target.name in err
     assert not out.exists()
     assert not [p for p in os.listdir(tmp_path) if p.startswith(".pile-report")]
+
+
+def test_run_directory_of_gzipped_files_reads_as_the_plain_one(tmp_path):
+    """PileRun takes NAME.gz where NAME is absent (the large files of the
+    committed runs are gzipped), with require_all and without, the box from
+    contacts.dump.gz included; the plain file wins where both are there."""
+    import gzip
+    plain, packed = tmp_path / "plain", tmp_path / "packed"
+    plain.mkdir()
+    make_run(plain)
+    shutil.copytree(plain, packed)
+    names = ("compression.txt", "totals.txt", "angles.txt", "section.txt", "contacts.dump")
+    for name in names:
+        with open(packed / name, "rb") as f, gzip.open(packed / (name + ".gz"), "wb") as g:
+            g.write(f.read())
+        os.unlink(packed / name)
+    for require_all in (True, False):
+        a = pile_run.PileRun(str(plain), require_all=require_all)
+        b = pile_run.PileRun(str(packed), require_all=require_all)
+        for k in a.curve:
+            np.testing.assert_array_equal(a.curve[k], b.curve[k])
+        for k in a.totals:
+            np.testing.assert_array_equal(a.totals[k], b.totals[k])
+        for attr in ("angles", "section", "contacts"):
+            x, y = getattr(a, attr), getattr(b, attr)
+            assert [s for s, _ in x] == [s for s, _ in y]
+            for (_, tx), (_, ty) in zip(x, y):
+                for k in tx:
+                    np.testing.assert_array_equal(tx[k], ty[k])
+    for p in glob.glob(str(packed / "snapshot.*.dump")):
+        os.unlink(p)
+    b = pile_run.PileRun(str(packed), require_all=False)
+    assert b.box_area() == pytest.approx(BOX * BOX)
+    (packed / "compression.txt").write_text("not a fix ave/time file\n")
+    with pytest.raises(FormatError, match="compression.txt: not a fix ave/time"):
+        pile_run.PileRun(str(packed), require_all=False)
 
 
 def test_read_dump_refuses_truncated_block(tmp_path):

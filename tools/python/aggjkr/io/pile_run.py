@@ -4,7 +4,7 @@ numbers measured on it are aggjkr.analysis.pile).
 
 Files of a run directory (all but compression.txt are optional for
 PileRun(directory, require_all=False); PileRun(directory), as pile-report
-reads its run, needs them all and a snapshot):
+reads its run, needs them all and a snapshot; each may be NAME.gz instead):
 
     compression.txt   fix ave/time: step, time, L_z, phi, P_top, P_bottom,
                       <Z_str>, <delta_agg>, V_tra,RMS, V_rot,RMS, V_ch, <Z>, <Z_agg>
@@ -61,7 +61,13 @@ def _positional(path, table, names):
     return {n: v[order] for n, v in out.items()}
 
 
+def _gz(path):
+    """path, or path.gz where only that is there (the readers take either)."""
+    return path + ".gz" if not os.path.exists(path) and os.path.exists(path + ".gz") else path
+
+
 def _need(path):
+    path = _gz(path)
     if not os.path.isfile(path):
         raise FormatError(f"{path}: missing (is this a run directory of in.pile-compression?)")
     if os.path.getsize(path) == 0:
@@ -221,7 +227,7 @@ class PileRun:
                     "section": (read_section, "section.txt"),
                     "contacts": (read_contacts, "contacts.dump")}
         for attr, (reader, name) in optional.items():
-            if require_all or os.path.exists(j(name)):
+            if require_all or os.path.exists(_gz(j(name))):
                 setattr(self, attr, reader(j(name)))
             else:
                 setattr(self, attr, None)
@@ -249,8 +255,8 @@ class PileRun:
         (a run directory may leave the snapshots out)."""
         if self.snapshots:
             path = next(iter(self.snapshots.values()))
-        elif os.path.exists(os.path.join(self.directory, "contacts.dump")):
-            path = os.path.join(self.directory, "contacts.dump")
+        elif os.path.exists(_gz(os.path.join(self.directory, "contacts.dump"))):
+            path = _gz(os.path.join(self.directory, "contacts.dump"))
         else:
             raise FormatError(f"{self.directory}: no snapshot.STEP.dump or contacts.dump for "
                               "the box size")
