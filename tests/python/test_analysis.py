@@ -187,6 +187,18 @@ def test_read_log_and_errors(tmp_path):
         readers.read_log(str(empty))
 
 
+
+def test_read_log_keeps_the_row_after_fix_halt(tmp_path):
+    """fix halt prints its message before the thermo row of the step it
+    stops on (as the pile deck's runs end): that row is the block's last."""
+    log = tmp_path / "log.lammps"
+    log.write_text("Step Temp\n0 1.5\n10 1.25\nWARNING: something\n20 1\n"
+                   "Fix halt condition for fix-id stop met on step 30 with value 0.66\n"
+                   "30 0.5\nLoop time of 0.01 on 1 procs for 30 steps\n")
+    (block,) = readers.read_log(str(log))
+    assert list(block["Step"]) == [0, 10, 20, 30]
+
+
 def test_read_csv_errors(tmp_path):
     good = tmp_path / "f.csv"
     good.write_text("time,delta_wall,F_top\n0,0,0\n1,2,3\n")

@@ -35,7 +35,9 @@ def read_log(path):
                         rows.append([float(x) for x in w])
                     except ValueError:
                         pass      # warnings interleaved with thermo output
-                elif w and not lines[i].startswith(("WARNING", "  ")):
+                # LAMMPS's own lines inside a run: warnings, fix halt's
+                # message before the row of its step, indented notes
+                elif w and not lines[i].startswith(("WARNING", "Fix halt", "  ")):
                     break
                 i += 1
             if not rows:
