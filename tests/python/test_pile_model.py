@@ -116,3 +116,18 @@ def test_size_trend_power_fit():
     # a third point on the same line changes nothing but the dof
     g = size_trend.power_fit([12, 16, 20], [4.0, 2.0, 4.0 * (20 / 12) ** f["b"]], [0.4, 0.2, 0.1])
     assert g["r12"] == pytest.approx(f["r12"], rel=1e-9) and g["dof"] == 1
+    assert g["chi2"] == pytest.approx(0.0, abs=1e-20)
+    # a third point off the line: chi2 by hand, and the range widened by
+    # sqrt(chi2 / dof) against the unweighted-misfit covariance
+    c3 = 3.0
+    h = size_trend.power_fit([12, 16, 20], [4.0, 2.0, c3], [0.4, 0.2, 0.3])
+    x, y = np.log([12, 16, 20]), np.log([4.0, 2.0, c3])
+    w = 1 / np.array([0.1, 0.1, 0.1]) ** 2
+    b, a = np.polyfit(x, y, 1)             # equal weights: the ordinary line
+    assert h["b"] == pytest.approx(b, rel=1e-9)
+    chi2 = float(np.sum(w * (y - a - b * x) ** 2))
+    assert h["chi2"] == pytest.approx(chi2, rel=1e-9) and chi2 > 1
+    sd_b = np.sqrt(chi2 / np.sum(w * (x - x.mean()) ** 2))
+    assert h["b_sd"] == pytest.approx(sd_b, rel=1e-9)
+    from scipy import stats
+    assert h["p"] == pytest.approx(stats.chi2.sf(chi2, 1), rel=1e-9)

@@ -13,6 +13,7 @@ import os
 
 import matplotlib.pyplot as plt
 import numpy as np
+from scipy import stats
 
 from ..analysis.pile import squeeze_tau
 from ..analysis.pile_model import (STAGE2_WINDOW, ForceLaw, comparison, force_bins,
@@ -43,8 +44,10 @@ def per_run(run, law):
 def power_fit(r, c2, sd):
     """log c2 = a + b log r_agg, weighted by the seeds' sd of log c2; the
     r_agg where c2 = PAPER_C2 with its 1-sigma range from the fit's
-    covariance. Two sizes: the line goes through both and the range comes
-    from their scatter alone."""
+    covariance, widened by sqrt(chi2 / dof) where the points scatter about
+    the line more than their sd (the Birge ratio); chi2 and its p-value
+    say whether a power law describes them at all. Two sizes: the line
+    goes through both and the range comes from their scatter alone."""
     x, y = np.log(np.asarray(r, float)), np.log(np.asarray(c2, float))
     s = np.asarray(sd, float) / np.asarray(c2, float)
     s = np.where(np.isfinite(s) & (s > 0), s, np.nanmax(s[np.isfinite(s)]) if
@@ -53,12 +56,17 @@ def power_fit(r, c2, sd):
     A = np.vstack([np.ones_like(x), x]).T
     cov = np.linalg.inv(A.T @ (A * w[:, None]))
     a, b = cov @ (A.T @ (w * y))
+    dof = len(x) - 2
+    chi2 = float(np.sum(w * (y - a - b * x) ** 2))
+    if dof > 0:
+        cov = cov * max(1.0, chi2 / dof)
     x12 = (np.log(PAPER_C2) - a) / b
     g = np.array([-1.0 / b, -x12 / b])       # d x12 / d(a, b)
     sx = float(np.sqrt(g @ cov @ g))
     return dict(a=float(a), b=float(b), b_sd=float(np.sqrt(cov[1, 1])),
                 r12=float(np.exp(x12)), r12_lo=float(np.exp(x12 - sx)),
-                r12_hi=float(np.exp(x12 + sx)), dof=len(x) - 2)
+                r12_hi=float(np.exp(x12 + sx)), dof=dof, chi2=chi2,
+                p=float(stats.chi2.sf(chi2, dof)) if dof > 0 else float("nan"))
 
 
 def report(groups, singles, outdir, params=None):
@@ -121,6 +129,17 @@ def report(groups, singles, outdir, params=None):
                   f"({', '.join(f'{q[0]:g} r' for q in pooled)}): b = {f['b']:.2f} ± "
                   f"{f['b_sd']:.2f}; c2 would reach {PAPER_C2} at r_agg = {f['r12']:.3g} r "
                   f"(1-sigma {f['r12_lo']:.3g}-{f['r12_hi']:.3g} r)."]
+        if f["dof"] > 0:
+            slopes = ", ".join(
+                f"{np.log(q[1] / p0[1]) / np.log(q[0] / p0[0]):.2f} from {p0[0]:g} to {q[0]:g} r"
+                for p0, q in zip(pooled, pooled[1:]))
+            lines += [f"chi2 = {f['chi2']:.3g} for {f['dof']} degree(s) of freedom "
+                      f"(p = {f['p']:.2g}; a size with one run takes the largest relative sd of "
+                      f"the others); the range above is widened by sqrt(chi2 / dof) where that "
+                      f"exceeds 1. Local slopes d ln c2 / d ln r_agg: {slopes}."]
+            if f["p"] < 0.05:
+                lines += ["A power law does not describe these sizes (p < 0.05): the r_agg "
+                          "where it reaches 1.2 is not a prediction."]
         if f["dof"] == 0:
             lines += ["With two sizes the line passes through both points: its range holds "
                       "only the seeds' scatter, and whether c2 follows a power law at all is "
@@ -140,9 +159,15 @@ def report(groups, singles, outdir, params=None):
                     mfc="none", capsize=3, label=f"{r['label']} (own structure)")
         series[r["label"]] = (r["r"], r["c2"][0])
     ax.plot([32, 64], [PAPER_C2, PAPER_C2], "k*", ms=10, label="paper: 1.2 (32 r, 64 r)")
-    if len(pooled) >= 2:
+    # the fit toward the paper's sizes only where a power law describes the
+    # points (two sizes cannot test it); where chi2 rejects it, the points
+    # joined in order, which extrapolate nothing
+    if len(pooled) >= 2 and not f["p"] < 0.05:
         xs = np.linspace(min(sizes) * 0.9, 70, 100)
         ax.plot(xs, np.exp(f["a"]) * xs ** f["b"], "k:", lw=1, label="power-law fit")
+    elif len(pooled) >= 2:
+        ax.plot([q[0] for q in pooled], [q[1] for q in pooled], "k:", lw=1,
+                label=f"sizes joined (power law rejected, p = {f['p']:.1g})")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("r_agg / r")
