@@ -9,7 +9,7 @@
 # A job killed between two restart writes (walltime, OOM, scancel, a lost
 # node) has written rows past its last restart file, which the resumed run
 # writes again; one killed during write_restart leaves a truncated file
-# that read_restart refuses ("Incomplete or corrupted LAMMPS restart file").
+# that read_restart refuses (newest_readable_restart sets it aside).
 # A LAMMPS whose fix ave/time cannot append (29Sep2021) writes a resumed
 # run's rows into fresh files: the rows before wait in FILE.before, and
 # join_outputs puts them back in front, also after a job killed meanwhile.
@@ -19,7 +19,7 @@ AVE_TIME_FILES="compression.txt totals.txt angles.txt section.txt"
 # Does this LAMMPS's fix ave/time take the keyword 'append'?
 ave_time_appends() {
   printf 'region b block 0 1 0 1 0 1\ncreate_box 1 b\nvariable a equal 1\nfix f all ave/time 1 1 1 v_a append /dev/null\n' |
-    OMP_NUM_THREADS=1 "$1" -nocite -log none -screen none > /dev/null 2>&1
+    OMP_NUM_THREADS=1 ${RESUME_LAUNCH:-} "$1" -nocite -log none -screen none > /dev/null 2>&1
 }
 
 # FILE.before (the rows before a resume on a LAMMPS that cannot append)
@@ -57,26 +57,45 @@ resume_outputs() {
 }
 
 # The newest pile.restart.STEP in RUNDIR that LAMMPS reads to its end; a
-# newer one it cannot read is renamed FILE.incomplete, with a message.
+# newer one cut short (LAMMPS: "Incomplete or corrupted", "Unexpected end
+# of file", "Invalid LAMMPS restart file" for an empty one) is renamed
+# FILE.incomplete, with a message. Any other failure to read one (a LAMMPS
+# of another restart format, a missing style) stops with LAMMPS's error and
+# renames nothing. RESUME_LAUNCH: what starts one LAMMPS process here, put
+# before LMP (e.g. "srun -n 1" for an MPI stack that runs it only so).
+RESTART_CUT_SHORT='Incomplete or corrupted LAMMPS restart file|Unexpected end of file|Invalid LAMMPS restart file'
 newest_readable_restart() {
-  local run=$1 lmp=$2 f
-  # a LAMMPS that cannot start here (an MPI stack that allows it only under
-  # srun or mpirun) would make every file look unreadable
-  if ! OMP_NUM_THREADS=1 "$lmp" -h > /dev/null 2>&1; then
-    echo "resume: $lmp does not start here (a wrong path, or an MPI stack that runs it only" \
-      "under srun or mpirun), so the restart files cannot be checked; run this where it starts" >&2
+  local run=$1 lmp=$2 f out files deck
+  files=$(ls "$run" | grep -E '^pile\.restart\.[0-9]+$' | sort -t. -k3 -nr || true)
+  [ -n "$files" ] || return 0
+  # a LAMMPS that cannot start here would make every file look unreadable
+  if ! OMP_NUM_THREADS=1 ${RESUME_LAUNCH:-} "$lmp" -h > /dev/null 2>&1; then
+    echo "resume: '${RESUME_LAUNCH:+$RESUME_LAUNCH }$lmp' does not start here (a wrong path, or an" \
+      "MPI stack that runs it only under srun or mpirun: set RESUME_LAUNCH, e.g." \
+      "RESUME_LAUNCH=\"srun -n 1\"), so the restart files cannot be checked" >&2
     return 1
   fi
-  for f in $(ls "$run" | grep -E '^pile\.restart\.[0-9]+$' | sort -t. -k3 -nr); do
-    if OMP_NUM_THREADS=1 "$lmp" -nocite -log none -screen none -var f "$run/$f" \
-        -in <(echo 'read_restart ${f}') > /dev/null 2>&1; then
+  deck=$(mktemp "$run/.read_restart.XXXXXX")
+  echo 'read_restart ${f}' > "$deck"
+  for f in $files; do
+    # stdbuf: an aborting MPI LAMMPS loses its buffered message otherwise
+    if out=$(OMP_NUM_THREADS=1 ${RESUME_LAUNCH:-} stdbuf -o0 "$lmp" -nocite -log none \
+        -var f "$run/$f" -in "$deck" 2>&1); then
+      rm -f "$deck"
       echo "$f"
       return 0
+    fi
+    if ! grep -qE "$RESTART_CUT_SHORT" <<< "$out"; then
+      rm -f "$deck"
+      echo "resume: $run/$f cannot be read, and not because it was cut short (renamed" \
+        "nothing): $(grep -m1 ERROR <<< "$out" || tail -3 <<< "$out")" >&2
+      return 1
     fi
     echo "resume: $run/$f cannot be read to its end (a job killed while writing it):" \
       "renamed $f.incomplete, trying the previous one" >&2
     mv "$run/$f" "$run/$f.incomplete"
   done
+  rm -f "$deck"
   return 0
 }
 

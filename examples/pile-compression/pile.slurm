@@ -16,7 +16,8 @@ WALLTIME=${WALLTIME:-23:50:00}       # the run stops itself here, leaving time t
 
 # a job killed at any point (time limit, OOM, scancel, a lost node): the
 # newest restart file LAMMPS reads whole, the outputs cut back to its step.
-# RESUME_TOOLS: the project's tools/ folder (resume.sh)
+# RESUME_TOOLS: the project's tools/ folder (resume.sh); RESUME_LAUNCH="srun
+# -n 1" where LAMMPS starts only under srun (the check reads each file)
 . "${RESUME_TOOLS:?set RESUME_TOOLS to the USER-AGGJKR tools/ folder}/resume.sh"
 join_outputs .
 newest=$(newest_readable_restart . "$LMP")

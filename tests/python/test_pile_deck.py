@@ -149,6 +149,51 @@ def test_restart_files_are_kept_when_lammps_cannot_start(tmp_path):
     assert (tmp_path / "pile.restart.600").exists()
 
 
+FAKE_LMP = """#!/bin/sh
+# stands in for LAMMPS reading a restart file: the file's text says how it ends
+[ "$1" = -h ] && exit 0
+while [ $# -gt 0 ]; do [ "$1" = -var ] && [ "$2" = f ] && f=$3; shift; done
+case $(cat "$f") in
+  whole) exit 0 ;;
+  cut) echo "ERROR: Incomplete or corrupted LAMMPS restart file (src/read_restart.cpp:1)"; exit 1 ;;
+  *) echo "ERROR: Restart file format revision incompatible with current LAMMPS version"; exit 1 ;;
+esac
+"""
+
+
+def newest_readable(run, lmp):
+    script = f'. "{ROOT}/tools/resume.sh"; newest_readable_restart "$1" "$2"'
+    return subprocess.run(["bash", "-c", script, "resume", str(run), str(lmp)],
+                          capture_output=True, text=True)
+
+
+def test_only_restart_files_cut_short_are_set_aside(tmp_path):
+    """The newest restart file LAMMPS cannot read because it was cut short
+    is renamed FILE.incomplete and the one before is taken; a file LAMMPS
+    refuses for another reason (another LAMMPS's format) stops the resume
+    with LAMMPS's error and renames nothing; with no restart file at all
+    LAMMPS need not even start (a fresh pile.slurm job)."""
+    lmp = tmp_path / "lmp"
+    lmp.write_text(FAKE_LMP)
+    lmp.chmod(0o755)
+    run = tmp_path / "run"
+    run.mkdir()
+    (run / "pile.restart.100").write_text("whole")
+    (run / "pile.restart.200").write_text("cut")
+    res = newest_readable(run, lmp)
+    assert res.returncode == 0 and res.stdout.strip() == "pile.restart.100", res.stderr
+    assert (run / "pile.restart.200.incomplete").exists() and "cut short" not in res.stderr
+    (run / "pile.restart.300").write_text("another format")
+    res = newest_readable(run, lmp)
+    assert res.returncode != 0 and "format revision incompatible" in res.stderr, res.stderr
+    assert sorted(p.name for p in run.iterdir()) == [
+        "pile.restart.100", "pile.restart.200.incomplete", "pile.restart.300"]
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    res = newest_readable(empty, "/bin/false")
+    assert res.returncode == 0 and res.stdout == "", res.stderr
+
+
 def test_fresh_files_on_a_resume_by_hand_are_refused(pile10, tmp_path):
     """-var fmode file on a resume would overwrite the outputs unless
     tools/resume.sh set them aside: the deck stops and says so."""
