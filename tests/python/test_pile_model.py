@@ -131,3 +131,54 @@ def test_size_trend_power_fit():
     assert h["b_sd"] == pytest.approx(sd_b, rel=1e-9)
     from scipy import stats
     assert h["p"] == pytest.approx(stats.chi2.sf(chi2, 1), rel=1e-9)
+
+
+def _polyfit_reference(r, c2, sigma):
+    """The weighted line, its unscaled covariance and chi2 from numpy's
+    polyfit (an implementation independent of power_fit's)."""
+    x, y = np.log(r), np.log(c2)
+    (b, a), cov = np.polyfit(x, y, 1, w=1 / np.asarray(sigma), cov="unscaled")
+    chi2 = float(np.sum(((y - a - b * x) / sigma) ** 2))
+    return a, b, cov, chi2
+
+
+def _r12_sd(a, b, cov):
+    """1-sigma of ln r_agg at c2 = 1.2 by the delta method, cov over (b, a)."""
+    x12 = (np.log(1.2) - a) / b
+    g = np.array([-x12 / b, -1 / b])
+    return x12, float(np.sqrt(g @ cov @ g))
+
+
+def test_size_trend_power_fit_weights_and_widening():
+    """Four sizes (2 degrees of freedom): each mean weighted by its standard
+    error, sd / sqrt(n); the covariance widened by chi2 / dof when the
+    points scatter more than their errors, left as it is when they scatter
+    less; with no sd at all, the ordinary fit and no chi2 test."""
+    from aggjkr.reports import size_trend
+    r, c2 = np.array([12.0, 16, 20, 24]), np.array([4.3, 1.7, 1.3, 1.25])
+    sd, n = np.array([0.11, 0.016, 0.03, 0.02]), np.array([3, 3, 2, 4])
+    f = size_trend.power_fit(r, c2, sd, n)
+    a, b, cov, chi2 = _polyfit_reference(r, c2, sd / c2 / np.sqrt(n))
+    assert f["b"] == pytest.approx(b, rel=1e-9) and f["chi2"] == pytest.approx(chi2, rel=1e-9)
+    assert chi2 / 2 > 1 and f["dof"] == 2 and f["tested"] and not f["one_run"]
+    cov = cov * chi2 / 2
+    assert f["b_sd"] == pytest.approx(np.sqrt(cov[0, 0]), rel=1e-9)
+    x12, sx = _r12_sd(a, b, cov)
+    assert f["r12_lo"] == pytest.approx(np.exp(x12 - sx), rel=1e-9)
+    assert f["r12_hi"] == pytest.approx(np.exp(x12 + sx), rel=1e-9)
+    # on a power law within errors far larger than the scatter: not narrowed
+    c2_line = 4.3 * (r / 12) ** -2.0 * np.array([1.001, 0.999, 1.001, 0.999])
+    g = size_trend.power_fit(r, c2_line, 0.2 * c2_line, n)
+    a, b, cov, chi2 = _polyfit_reference(r, c2_line, 0.2 / np.sqrt(n))
+    assert chi2 / 2 < 1 and g["b_sd"] == pytest.approx(np.sqrt(cov[0, 0]), rel=1e-9)
+    # a size of one run (sd nan) takes the largest relative sd of the others
+    h = size_trend.power_fit(r, c2, [0.11, 0.016, np.nan, 0.02], [3, 3, 1, 4])
+    rel = np.array([0.11 / 4.3, 0.016 / 1.7, 0.11 / 4.3, 0.02 / 1.25])
+    assert h["chi2"] == pytest.approx(
+        _polyfit_reference(r, c2, rel / np.sqrt([3, 3, 1, 4]))[3], rel=1e-9) and h["one_run"]
+    # no sd anywhere: the ordinary least-squares line and its errors, untested
+    k = size_trend.power_fit(r, c2, [np.nan] * 4, [1] * 4)
+    (b, a), cov = np.polyfit(np.log(r), np.log(c2), 1, cov=True)
+    assert not k["tested"] and np.isnan(k["chi2"]) and np.isnan(k["p"])
+    assert k["b"] == pytest.approx(b, rel=1e-9)
+    assert k["b_sd"] == pytest.approx(np.sqrt(cov[0, 0]), rel=1e-9)

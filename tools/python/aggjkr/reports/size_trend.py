@@ -41,32 +41,45 @@ def per_run(run, law):
                 tau=squeeze_tau(run))
 
 
-def power_fit(r, c2, sd):
-    """log c2 = a + b log r_agg, weighted by the seeds' sd of log c2; the
-    r_agg where c2 = PAPER_C2 with its 1-sigma range from the fit's
-    covariance, widened by sqrt(chi2 / dof) where the points scatter about
-    the line more than their sd (the Birge ratio); chi2 and its p-value
-    say whether a power law describes them at all. Two sizes: the line
-    goes through both and the range comes from their scatter alone."""
+def power_fit(r, c2, sd, n=None):
+    """log c2 = a + b log r_agg through each size's mean c2 over its n runs,
+    weighted by the standard error of that mean (the runs' relative sd /
+    sqrt(n)); a size of one run takes the largest relative sd of the sizes
+    of several, as the scatter of one run. The r_agg where c2 = PAPER_C2,
+    with its 1-sigma range from the fit's covariance, widened by sqrt(chi2
+    / dof) where the points scatter about the line more than their errors
+    (the Birge ratio); chi2 and its p-value say whether a power law
+    describes them at all. Where no size has several runs the fit is
+    unweighted and its range comes from the scatter about the line, with
+    no test (chi2 and p nan). Two sizes: the line goes through both and
+    the range comes from their scatter alone."""
     x, y = np.log(np.asarray(r, float)), np.log(np.asarray(c2, float))
-    s = np.asarray(sd, float) / np.asarray(c2, float)
-    s = np.where(np.isfinite(s) & (s > 0), s, np.nanmax(s[np.isfinite(s)]) if
-                 np.isfinite(s).any() else 0.1)
+    n = np.ones_like(x) if n is None else np.asarray(n, float)
+    rel = np.asarray(sd, float) / np.asarray(c2, float)
+    known = np.isfinite(rel) & (rel > 0)
+    tested = bool(known.any())
+    s = (np.where(known, rel / np.sqrt(n), np.max(rel[known], initial=0.0))
+         if tested else np.ones_like(x))
     w = 1.0 / s ** 2
     A = np.vstack([np.ones_like(x), x]).T
     cov = np.linalg.inv(A.T @ (A * w[:, None]))
     a, b = cov @ (A.T @ (w * y))
     dof = len(x) - 2
     chi2 = float(np.sum(w * (y - a - b * x) ** 2))
-    if dof > 0:
-        cov = cov * max(1.0, chi2 / dof)
+    if tested:
+        p = float(stats.chi2.sf(chi2, dof)) if dof > 0 else float("nan")
+        if dof > 0:
+            cov = cov * max(1.0, chi2 / dof)
+    else:
+        cov = cov * (chi2 / dof if dof > 0 else float("nan"))
+        chi2 = p = float("nan")
     x12 = (np.log(PAPER_C2) - a) / b
     g = np.array([-1.0 / b, -x12 / b])       # d x12 / d(a, b)
     sx = float(np.sqrt(g @ cov @ g))
     return dict(a=float(a), b=float(b), b_sd=float(np.sqrt(cov[1, 1])),
                 r12=float(np.exp(x12)), r12_lo=float(np.exp(x12 - sx)),
-                r12_hi=float(np.exp(x12 + sx)), dof=dof, chi2=chi2,
-                p=float(stats.chi2.sf(chi2, dof)) if dof > 0 else float("nan"))
+                r12_hi=float(np.exp(x12 + sx)), dof=dof, chi2=chi2, p=p, tested=tested,
+                one_run=bool(tested and not known.all()))
 
 
 def report(groups, singles, outdir, params=None):
@@ -114,7 +127,7 @@ def report(groups, singles, outdir, params=None):
     pooled = []
     for size in sizes:
         vals = [x["c2"] for r in rows if r["r"] == size for x in r["runs"]]
-        pooled.append((size,) + mean_sd(vals)[:2])
+        pooled.append((size,) + mean_sd(vals))
     lines += [""]
     # a size whose piles have not reached stage 2 has no c2: not a point
     missing = [q[0] for q in pooled if not np.isfinite(q[1])]
@@ -124,7 +137,8 @@ def report(groups, singles, outdir, params=None):
                   f"{STAGE2_WINDOW[0]}-{STAGE2_WINDOW[1]}): not in the "
                   "trend.", ""]
     if len(pooled) >= 2:
-        f = power_fit([q[0] for q in pooled], [q[1] for q in pooled], [q[2] for q in pooled])
+        f = power_fit([q[0] for q in pooled], [q[1] for q in pooled], [q[2] for q in pooled],
+                      [q[3] for q in pooled])
         lines += [f"Power law c2 = exp(a) r_agg^b over {len(pooled)} sizes "
                   f"({', '.join(f'{q[0]:g} r' for q in pooled)}): b = {f['b']:.2f} ± "
                   f"{f['b_sd']:.2f}; c2 would reach {PAPER_C2} at r_agg = {f['r12']:.3g} r "
@@ -133,10 +147,18 @@ def report(groups, singles, outdir, params=None):
             slopes = ", ".join(
                 f"{np.log(q[1] / p0[1]) / np.log(q[0] / p0[0]):.2f} from {p0[0]:g} to {q[0]:g} r"
                 for p0, q in zip(pooled, pooled[1:]))
-            lines += [f"chi2 = {f['chi2']:.3g} for {f['dof']} degree(s) of freedom "
-                      f"(p = {f['p']:.2g}; a size with one run takes the largest relative sd of "
-                      f"the others); the range above is widened by sqrt(chi2 / dof) where that "
-                      f"exceeds 1. Local slopes d ln c2 / d ln r_agg: {slopes}."]
+            if f["tested"]:
+                lines += [f"chi2 = {f['chi2']:.3g} for {f['dof']} degree(s) of freedom "
+                          f"(p = {f['p']:.2g}), each size's mean c2 weighted by its standard "
+                          "error" + ("; a size with one run takes the largest relative sd "
+                                     "of the sizes with several" if f["one_run"] else "")
+                          + "; the range above is widened by sqrt(chi2 / dof) where that "
+                          "exceeds 1."]
+            else:
+                lines += ["No size has several runs: the fit is unweighted, its range from "
+                          "the scatter about the line, and whether a power law holds is not "
+                          "tested."]
+            lines += [f"Local slopes d ln c2 / d ln r_agg: {slopes}."]
             if f["p"] < 0.05:
                 lines += ["A power law does not describe these sizes (p < 0.05): the r_agg "
                           "where it reaches 1.2 is not a prediction."]
