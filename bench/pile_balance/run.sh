@@ -22,6 +22,7 @@ steps=${3:-2000}
 shift 3 2>/dev/null || shift $#
 ranks=${*:-2 4 8}
 bin=${AGGJKR_BIN:-$top/build/bin}   # the build to time (lmp, aggjkr-build)
+[ -z "${LMP:-}" ] || { echo "$0: LMP is not read: AGGJKR_BIN names the build to run (a directory with lmp and aggjkr-build)" >&2; exit 1; }
 lmp=$bin/lmp
 static=$(mktemp)
 cat > "$static" <<DECK

@@ -10,6 +10,7 @@ top=$(cd "$here/../.." && pwd)
 np=${NP:-2}
 steps=${STEPS:-20}
 bin=${AGGJKR_BIN:-$top/build/bin}   # the build to time (lmp, aggjkr-build)
+[ -z "${LMP:-}" ] || { echo "$0: LMP is not read: AGGJKR_BIN names the build to run (a directory with lmp and aggjkr-build)" >&2; exit 1; }
 lmp=$bin/lmp
 printf "%6s %10s %8s %10s %14s %16s\n" r_agg grains steps loop_s core-us/a-s MB/rank
 for ragg in ${*:-16 32}; do

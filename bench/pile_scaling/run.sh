@@ -17,6 +17,7 @@ ragg=${3:?r_agg in grain radii}
 steps=${4:-5000}
 layouts=${5:-"1x1 2x1 1x2 1x1"}
 bin=${AGGJKR_BIN:-$top/build/bin}   # the build to time (lmp, aggjkr-build)
+[ -z "${LMP:-}" ] || { echo "$0: LMP is not read: AGGJKR_BIN names the build to run (a directory with lmp and aggjkr-build)" >&2; exit 1; }
 lmp=$bin/lmp
 . "$top/tools/launch.sh"
 case "$mode" in

@@ -130,7 +130,7 @@ def read_dump(path):
         if len(body) != n:
             raise FormatError(f"{path}: step {step} has {len(body)} of {n} rows (truncated)")
         try:
-            a = rows(path, body) if n else np.empty((0, len(cols)))
+            a = rows(path, body, first_line=k + 10) if n else np.empty((0, len(cols)))
         except FormatError as e:
             raise FormatError(f"{e} (step {step}; truncated?)") from None
         if a.shape != (n, len(cols)):

@@ -50,18 +50,43 @@ def read_log(path):
     return blocks
 
 
-def rows(path, lines, **options):
+def rows(path, lines, first_line=1, delimiter=None):
     """np.loadtxt of the lines (comment and blank lines skipped) as a 2-d
     array; no rows give shape (0, 0), a row of another width or a word that
-    is not a number a FormatError."""
+    is not a number a FormatError naming the file's line (lines[0] is line
+    first_line of the file)."""
+    lines = list(lines)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)    # "input contained no data"
         try:
-            a = np.loadtxt(lines, comments="#", ndmin=2, **options)
+            a = np.loadtxt(lines, comments="#", ndmin=2, delimiter=delimiter)
         except ValueError as e:
-            # (numpy's hint after ';' is about usecols, not about the file)
-            raise FormatError(f"{path}: {str(e).split(';')[0]}") from None
+            raise FormatError(_first_bad_line(path, lines, first_line, delimiter)
+                              or f"{path}: {str(e).split(';')[0]}") from None
     return a if a.size else np.empty((0, 0))
+
+
+def _first_bad_line(path, lines, first_line, delimiter):
+    """Where np.loadtxt failed, as 'path:LINE: why' (numpy's own message
+    counts data rows, from 0 or 1 by the kind of error); None if no line is
+    found at fault."""
+    width = None
+    for k, line in enumerate(lines):
+        text = line.split("#", 1)[0].strip()
+        if not text:
+            continue
+        words = text.split(delimiter)
+        if width is None:
+            width = len(words)
+        where = f"{path}:{first_line + k}"
+        if len(words) != width:
+            return f"{where}: {len(words)} values where the rows before have {width}"
+        for w in words:
+            try:
+                float(w)
+            except ValueError:
+                return f"{where}: '{w.strip()}' is not a number"
+    return None
 
 
 def read_csv(path, required=()):
@@ -71,7 +96,7 @@ def read_csv(path, required=()):
         if not header or "," not in header:
             raise FormatError(f"{path}: no comma-separated header line")
         cols = header.lstrip("#").strip().split(",")
-        a = rows(path, f, delimiter=",")
+        a = rows(path, f, first_line=2, delimiter=",")
     if not len(a):
         raise FormatError(f"{path}: no data rows")
     if a.shape[1] != len(cols):
