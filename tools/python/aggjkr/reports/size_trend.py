@@ -41,21 +41,19 @@ def per_run(run, law):
                 tau=squeeze_tau(run))
 
 
-def power_fit(r, c2, sd, n=None):
-    """log c2 = a + b log r_agg through each size's mean c2 over its n runs,
+def log_line(r, value, sd, n=None):
+    """ln value = a + b ln r_agg through each size's mean over its n runs,
     weighted by the standard error of that mean (the runs' relative sd /
     sqrt(n)); a size of one run takes the largest relative sd of the sizes
-    of several, as the scatter of one run. The r_agg where c2 = PAPER_C2,
-    with its 1-sigma range from the fit's covariance, widened by sqrt(chi2
-    / dof) where the points scatter about the line more than their errors
-    (the Birge ratio); chi2 and its p-value say whether a power law
-    describes them at all. Where no size has several runs the fit is
-    unweighted and its range comes from the scatter about the line, with
-    no test (chi2 and p nan). Two sizes: the line goes through both and
-    the range comes from their scatter alone."""
-    x, y = np.log(np.asarray(r, float)), np.log(np.asarray(c2, float))
+    of several, as the scatter of one run. The covariance of (a, b) is
+    widened by chi2 / dof where the points scatter about the line more than
+    their errors (the Birge ratio); chi2 and its p-value say whether a
+    power law describes them at all. Where no size has several runs the
+    fit is unweighted and its errors come from the scatter about the line,
+    with no test (chi2 and p nan)."""
+    x, y = np.log(np.asarray(r, float)), np.log(np.asarray(value, float))
     n = np.ones_like(x) if n is None else np.asarray(n, float)
-    rel = np.asarray(sd, float) / np.asarray(c2, float)
+    rel = np.asarray(sd, float) / np.asarray(value, float)
     known = np.isfinite(rel) & (rel > 0)
     tested = bool(known.any())
     s = (np.where(known, rel / np.sqrt(n), np.max(rel[known], initial=0.0))
@@ -73,13 +71,21 @@ def power_fit(r, c2, sd, n=None):
     else:
         cov = cov * (chi2 / dof if dof > 0 else float("nan"))
         chi2 = p = float("nan")
+    return dict(a=float(a), b=float(b), cov=cov, b_sd=float(np.sqrt(cov[1, 1])), dof=dof,
+                chi2=chi2, p=p, tested=tested, one_run=bool(tested and not known.all()))
+
+
+def power_fit(r, c2, sd, n=None):
+    """c2 = exp(a) r_agg^b (log_line) and the r_agg where c2 = PAPER_C2,
+    with its 1-sigma range from the line's covariance. Two sizes: the line
+    goes through both and the range comes from their scatter alone."""
+    f = log_line(r, c2, sd, n)
+    a, b = f["a"], f["b"]
     x12 = (np.log(PAPER_C2) - a) / b
     g = np.array([-1.0 / b, -x12 / b])       # d x12 / d(a, b)
-    sx = float(np.sqrt(g @ cov @ g))
-    return dict(a=float(a), b=float(b), b_sd=float(np.sqrt(cov[1, 1])),
-                r12=float(np.exp(x12)), r12_lo=float(np.exp(x12 - sx)),
-                r12_hi=float(np.exp(x12 + sx)), dof=dof, chi2=chi2, p=p, tested=tested,
-                one_run=bool(tested and not known.all()))
+    sx = float(np.sqrt(g @ f.pop("cov") @ g))
+    return dict(f, r12=float(np.exp(x12)), r12_lo=float(np.exp(x12 - sx)),
+                r12_hi=float(np.exp(x12 + sx)))
 
 
 def report(groups, singles, outdir, params=None):
@@ -122,6 +128,26 @@ def report(groups, singles, outdir, params=None):
     for big in (32, 64):
         lines.append(f"| paper's model, {big} r | " + " | ".join(
             f"{float(model.P_S2(s0, big * p.r)):.3g}" for s0 in PHI_STR) + " |")
+    # does the stage-2 pressure depend on r_agg? The slope of ln P over the
+    # sizes against that of the model's P_S2 (paper's laws) at the same sizes
+    sizes = sorted({r["r"] for r in rows})
+    if len(sizes) >= 2:
+        lines += ["", "d ln P / d ln r_agg over the sizes (each size's runs pooled, weighted "
+                  "as the c2 fit below), against the paper's model P_S2 at the same sizes:", "",
+                  "| phi_str | measured slope | chi2 (dof) | model P_S2 slope |", "|---|---|---|---|"]
+        for s0 in PHI_STR[:2]:      # stage 2; at 1.2 the piles enter stage 3
+            pooled_P = [(size,) + mean_sd(x["P"][s0] for r in rows if r["r"] == size
+                                          for x in r["runs"]) for size in sizes]
+            pooled_P = [q for q in pooled_P if np.isfinite(q[1]) and q[1] > 0]
+            if len(pooled_P) < 2:
+                continue
+            f = log_line(*zip(*pooled_P))
+            m = log_line([q[0] for q in pooled_P],
+                         [float(model.P_S2(s0, q[0] * p.r)) for q in pooled_P],
+                         [np.nan] * len(pooled_P))
+            lines.append(f"| {s0} | {f['b']:.3f} ± {f['b_sd']:.2g} | "
+                         + (f"{f['chi2']:.3g} ({f['dof']})" if f["tested"] and f["dof"] > 0
+                            else "-") + f" | {m['b']:.2f} |")
     # the trend: one point per r_agg (the sets of one size pooled)
     sizes = sorted({r["r"] for r in rows})
     pooled = []
