@@ -2,11 +2,14 @@
 """Compare the compression curve of a run at one squeeze rate (the pile
 deck's compression.txt) with its continuation at another (in.rate_bias's
 rate.txt) over the phi range both cover: mean wall pressure, <Z_str>,
-<delta_agg>, <Z> in phi bins, and over the whole overlap.
+<delta_agg>, <Z> in phi bins, and over the whole overlap. The
+continuation's first --skip-steps steps (default 20000) are left out of
+both: its new wall fix starts without the grains' wall contacts, and the
+wall pressures swing by up to 10x over the first 10-20 rows.
 
-    PYTHONPATH=build/python /usr/bin/python3 bench/rate_bias/compare.py RUN/compression.txt rate.txt [BINS]
+    PYTHONPATH=build/python /usr/bin/python3 bench/rate_bias/compare.py RUN/compression.txt rate.txt [BINS] [--skip-steps N]
 """
-import sys
+import argparse
 
 import numpy as np
 
@@ -15,25 +18,34 @@ from aggjkr.io.readers import read_ave_time
 
 
 def main():
-    base = pile_run.read_curve(sys.argv[1])
-    t = read_ave_time(sys.argv[2])
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("curve")
+    ap.add_argument("rate")
+    ap.add_argument("bins", nargs="?", type=int, default=4)
+    ap.add_argument("--skip-steps", type=int, default=20000)
+    opt = ap.parse_args()
+    base = pile_run.read_curve(opt.curve)
+    t = read_ave_time(opt.rate)
     cols = list(t)
     other = {"step": t[cols[0]], "phi": t[cols[3]], "P": 0.5 * (t[cols[4]] + t[cols[5]]),
              "Z_str": t[cols[6]], "delta_agg": t[cols[7]], "Z": t[cols[8]]}
     ref = {"phi": base["phi"], "P": 0.5 * (base["P_top"] + base["P_bottom"]),
            "Z_str": base["Z_str"], "delta_agg": base["delta_agg"], "Z": base["Z"]}
-    lo, hi = other["phi"][1], other["phi"][-1]        # skip the first row (new wall's start)
-    nbins = int(sys.argv[3]) if len(sys.argv) > 3 else 4
-    edges = np.linspace(lo, hi, nbins + 1)
-    print(f"phi {lo:.4f} to {hi:.4f}: {np.sum((ref['phi'] >= lo) & (ref['phi'] <= hi))} rows of "
-          f"the first run, {np.sum(other['phi'] >= lo)} of the second")
+    kept = other["step"] >= other["step"][0] + max(opt.skip_steps, 1)
+    if not kept.any():
+        raise SystemExit(f"{opt.rate}: no rows past the first {opt.skip_steps} steps")
+    other = {k: v[kept] for k, v in other.items()}
+    lo, hi = other["phi"][0], other["phi"][-1]
+    edges = np.linspace(lo, hi, opt.bins + 1)
+    print(f"phi {lo:.4f} to {hi:.4f} (the second run's first {opt.skip_steps} steps left out): "
+          f"{np.sum((ref['phi'] >= lo) & (ref['phi'] <= hi))} rows of the first run, "
+          f"{len(other['phi'])} of the second")
     print("| phi | P first (Pa) | P second (Pa) | second/first | <Z_str> first, second "
           "| <delta_agg>/r first, second | <Z> first, second |")
     print("|---|---|---|---|---|---|---|")
     for a, b in zip(list(edges[:-1]) + [lo], list(edges[1:]) + [hi]):
         r = (ref["phi"] >= a) & (ref["phi"] <= b)
         o = (other["phi"] >= a) & (other["phi"] <= b)
-        o[0] = False
         if not r.any() or not o.any():
             continue
         m = lambda d, s, k: float(np.mean(d[k][s]))
