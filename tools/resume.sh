@@ -58,44 +58,44 @@ resume_outputs() {
 
 # The newest pile.restart.STEP in RUNDIR that LAMMPS reads to its end; a
 # newer one cut short (LAMMPS: "Incomplete or corrupted", "Unexpected end
-# of file", "Invalid LAMMPS restart file" for an empty one) is renamed
+# of file", "byte ordering is not recognized" for one cut within its first
+# 20 bytes, "Invalid LAMMPS restart file" for an empty one) is renamed
 # FILE.incomplete, with a message. Any other failure to read one (a LAMMPS
-# of another restart format, a missing style) stops with LAMMPS's error and
-# renames nothing. RESUME_LAUNCH: what starts one LAMMPS process here, put
-# before LMP (e.g. "srun -n 1" for an MPI stack that runs it only so).
-RESTART_CUT_SHORT='Incomplete or corrupted LAMMPS restart file|Unexpected end of file|Invalid LAMMPS restart file'
+# of another restart format, a missing style, a crash) stops with
+# LAMMPS's error and renames nothing. RESUME_LAUNCH: what starts one
+# LAMMPS process here, put before LMP and split at spaces (e.g. "srun -n
+# 1" for an MPI stack that runs it only so; no quoted words).
+RESTART_CUT_SHORT='Incomplete or corrupted LAMMPS restart file|Unexpected end of file|byte ordering is not recognized|Invalid LAMMPS restart file'
 newest_readable_restart() {
-  local run=$1 lmp=$2 f out files deck
+  local run=$1 lmp=$2 f out rc files
   files=$(ls "$run" | grep -E '^pile\.restart\.[0-9]+$' | sort -t. -k3 -nr || true)
   [ -n "$files" ] || return 0
   # a LAMMPS that cannot start here would make every file look unreadable
-  if ! OMP_NUM_THREADS=1 ${RESUME_LAUNCH:-} "$lmp" -h > /dev/null 2>&1; then
-    echo "resume: '${RESUME_LAUNCH:+$RESUME_LAUNCH }$lmp' does not start here (a wrong path, or an" \
-      "MPI stack that runs it only under srun or mpirun: set RESUME_LAUNCH, e.g." \
-      "RESUME_LAUNCH=\"srun -n 1\"), so the restart files cannot be checked" >&2
+  # (stdbuf: an aborting MPI LAMMPS loses its buffered message otherwise)
+  if ! OMP_NUM_THREADS=1 ${RESUME_LAUNCH:-} stdbuf -o0 "$lmp" -h > /dev/null 2>&1; then
+    echo "resume: '${RESUME_LAUNCH:+$RESUME_LAUNCH }stdbuf -o0 $lmp' does not start here (a wrong" \
+      "path, no stdbuf, or an MPI stack that runs LAMMPS only under srun or mpirun: set" \
+      "RESUME_LAUNCH, e.g. RESUME_LAUNCH=\"srun -n 1\"), so the restart files cannot be checked" >&2
     return 1
   fi
-  deck=$(mktemp "$run/.read_restart.XXXXXX")
-  echo 'read_restart ${f}' > "$deck"
   for f in $files; do
-    # stdbuf: an aborting MPI LAMMPS loses its buffered message otherwise
-    if out=$(OMP_NUM_THREADS=1 ${RESUME_LAUNCH:-} stdbuf -o0 "$lmp" -nocite -log none \
-        -var f "$run/$f" -in "$deck" 2>&1); then
-      rm -f "$deck"
+    # the one command on standard input: no file to leave behind
+    rc=0
+    out=$(OMP_NUM_THREADS=1 ${RESUME_LAUNCH:-} stdbuf -o0 "$lmp" -nocite -log none \
+      -var f "$run/$f" <<< 'read_restart ${f}' 2>&1) || rc=$?
+    if [ $rc -eq 0 ]; then
       echo "$f"
       return 0
     fi
     if ! grep -qE "$RESTART_CUT_SHORT" <<< "$out"; then
-      rm -f "$deck"
-      echo "resume: $run/$f cannot be read, and not because it was cut short (renamed" \
-        "nothing): $(grep -m1 ERROR <<< "$out" || tail -3 <<< "$out")" >&2
+      echo "resume: $run/$f cannot be read, and not because it was cut short (exit status $rc;" \
+        "renamed nothing): $(grep -m1 ERROR <<< "$out" || tail -3 <<< "$out")" >&2
       return 1
     fi
     echo "resume: $run/$f cannot be read to its end (a job killed while writing it):" \
       "renamed $f.incomplete, trying the previous one" >&2
     mv "$run/$f" "$run/$f.incomplete"
   done
-  rm -f "$deck"
   return 0
 }
 

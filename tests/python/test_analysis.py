@@ -213,7 +213,7 @@ def test_read_csv_errors(tmp_path):
     with pytest.raises(readers.FormatError, match=r"bad.csv:5: 2 values where the rows before have 3"):
         readers.read_csv(str(bad))
     bad.write_text("time,delta_wall,F_top\n0,0,0\n1,,3\n")
-    with pytest.raises(readers.FormatError, match=r"bad.csv:3: '' is not a number"):
+    with pytest.raises(readers.FormatError, match=r"bad.csv:3: could not convert string '' to float"):
         readers.read_csv(str(bad))
     with pytest.raises(readers.FormatError, match="missing columns"):
         readers.read_csv(str(good), required=("Z_agg",))

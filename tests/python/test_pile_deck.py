@@ -156,6 +156,7 @@ while [ $# -gt 0 ]; do [ "$1" = -var ] && [ "$2" = f ] && f=$3; shift; done
 case $(cat "$f") in
   whole) exit 0 ;;
   cut) echo "ERROR: Incomplete or corrupted LAMMPS restart file (src/read_restart.cpp:1)"; exit 1 ;;
+  crash) kill -SEGV $$ ;;
   *) echo "ERROR: Restart file format revision incompatible with current LAMMPS version"; exit 1 ;;
 esac
 """
@@ -188,6 +189,12 @@ def test_only_restart_files_cut_short_are_set_aside(tmp_path):
     assert res.returncode != 0 and "format revision incompatible" in res.stderr, res.stderr
     assert sorted(p.name for p in run.iterdir()) == [
         "pile.restart.100", "pile.restart.200.incomplete", "pile.restart.300"]
+    # a LAMMPS that dies on a file (no ERROR line) is no proof of a cut file
+    (run / "pile.restart.300").unlink()
+    (run / "pile.restart.400").write_text("crash")
+    res = newest_readable(run, lmp)
+    assert res.returncode != 0 and "exit status 139" in res.stderr, res.stderr
+    assert (run / "pile.restart.400").exists()
     empty = tmp_path / "empty"
     empty.mkdir()
     res = newest_readable(empty, "/bin/false")

@@ -68,24 +68,22 @@ def rows(path, lines, first_line=1, delimiter=None):
 
 def _first_bad_line(path, lines, first_line, delimiter):
     """Where np.loadtxt failed, as 'path:LINE: why' (numpy's own message
-    counts data rows, from 0 or 1 by the kind of error); None if no line is
-    found at fault."""
+    counts data rows, from 0 or 1 by the kind of error): each line judged
+    by np.loadtxt itself, so that it refuses what numpy refuses; None if no
+    line is found at fault."""
     width = None
     for k, line in enumerate(lines):
-        text = line.split("#", 1)[0].strip()
-        if not text:
-            continue
-        words = text.split(delimiter)
-        if width is None:
-            width = len(words)
         where = f"{path}:{first_line + k}"
-        if len(words) != width:
-            return f"{where}: {len(words)} values where the rows before have {width}"
-        for w in words:
-            try:
-                float(w)
-            except ValueError:
-                return f"{where}: '{w.strip()}' is not a number"
+        try:
+            a = np.loadtxt([line], comments="#", ndmin=2, delimiter=delimiter)
+        except ValueError as e:
+            return f"{where}: {str(e).split(';')[0].split(' at row ')[0]}"
+        if not a.size:
+            continue            # a comment or blank line
+        if width is None:
+            width = a.shape[1]
+        elif a.shape[1] != width:
+            return f"{where}: {a.shape[1]} values where the rows before have {width}"
     return None
 
 

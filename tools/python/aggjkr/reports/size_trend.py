@@ -133,8 +133,11 @@ def report(groups, singles, outdir, params=None):
     sizes = sorted({r["r"] for r in rows})
     if len(sizes) >= 2:
         lines += ["", "d ln P / d ln r_agg over the sizes (each size's runs pooled, weighted "
-                  "as the c2 fit below), against the paper's model P_S2 at the same sizes:", "",
-                  "| phi_str | measured slope | chi2 (dof) | model P_S2 slope |", "|---|---|---|---|"]
+                  "as the c2 fit below), against the paper's model P_S2 at the same sizes "
+                  "with the same weights (P_S2 is no power law: its slope depends on them); "
+                  "p < 0.05: a single line does not describe the measured sizes:", "",
+                  "| phi_str | measured slope | chi2 (dof), p | model P_S2 slope |",
+                  "|---|---|---|---|"]
         for s0 in PHI_STR[:2]:      # stage 2; at 1.2 the piles enter stage 3
             pooled_P = [(size,) + mean_sd(x["P"][s0] for r in rows if r["r"] == size
                                           for x in r["runs"]) for size in sizes]
@@ -142,12 +145,13 @@ def report(groups, singles, outdir, params=None):
             if len(pooled_P) < 2:
                 continue
             f = log_line(*zip(*pooled_P))
-            m = log_line([q[0] for q in pooled_P],
-                         [float(model.P_S2(s0, q[0] * p.r)) for q in pooled_P],
-                         [np.nan] * len(pooled_P))
+            M = [float(model.P_S2(s0, q[0] * p.r)) for q in pooled_P]
+            m = log_line([q[0] for q in pooled_P], M,
+                         [q[2] / q[1] * Mi for q, Mi in zip(pooled_P, M)],
+                         [q[3] for q in pooled_P])
             lines.append(f"| {s0} | {f['b']:.3f} ± {f['b_sd']:.2g} | "
-                         + (f"{f['chi2']:.3g} ({f['dof']})" if f["tested"] and f["dof"] > 0
-                            else "-") + f" | {m['b']:.2f} |")
+                         + (f"{f['chi2']:.3g} ({f['dof']}), {f['p']:.2g}"
+                            if f["tested"] and f["dof"] > 0 else "-") + f" | {m['b']:.2f} |")
     # the trend: one point per r_agg (the sets of one size pooled)
     sizes = sorted({r["r"] for r in rows})
     pooled = []
@@ -188,10 +192,13 @@ def report(groups, singles, outdir, params=None):
             if f["p"] < 0.05:
                 lines += ["A power law does not describe these sizes (p < 0.05): the r_agg "
                           "where it reaches 1.2 is not a prediction."]
-        if f["dof"] == 0:
+        if f["dof"] == 0 and f["tested"]:
             lines += ["With two sizes the line passes through both points: its range holds "
                       "only the seeds' scatter, and whether c2 follows a power law at all is "
                       "not tested. A third size is needed to tell."]
+        elif f["dof"] == 0:
+            lines += ["With two sizes of one run each the line passes through both points "
+                      "and has no range: nothing here is tested."]
     else:
         lines += ["One size only: no trend."]
     with open(os.path.join(outdir, "summary.md"), "w") as fh:
@@ -210,12 +217,13 @@ def report(groups, singles, outdir, params=None):
     # the fit toward the paper's sizes only where a power law describes the
     # points (two sizes cannot test it); where chi2 rejects it, the points
     # joined in order, which extrapolate nothing
-    if len(pooled) >= 2 and not f["p"] < 0.05:
+    if len(pooled) >= 2 and f["tested"] and not f["p"] < 0.05:
         xs = np.linspace(min(sizes) * 0.9, 70, 100)
         ax.plot(xs, np.exp(f["a"]) * xs ** f["b"], "k:", lw=1, label="power-law fit")
     elif len(pooled) >= 2:
+        why = f"power law rejected, p = {f['p']:.1g}" if f["tested"] else "no scatter known"
         ax.plot([q[0] for q in pooled], [q[1] for q in pooled], "k:", lw=1,
-                label=f"sizes joined (power law rejected, p = {f['p']:.1g})")
+                label=f"sizes joined ({why})")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("r_agg / r")
