@@ -88,6 +88,13 @@ def power_fit(r, c2, sd, n=None):
                 r12_hi=float(np.exp(x12 + sx)))
 
 
+def pool_by_size(rows, sizes, value):
+    """(r_agg, mean, sd, n) of value(run) over the runs of every set of each
+    size: the sets of one size pooled."""
+    return [(size,) + mean_sd(value(x) for r in rows if r["r"] == size for x in r["runs"])
+            for size in sizes]
+
+
 def report(groups, singles, outdir, params=None):
     """groups: {label: (r_agg_r, [dirs])}; singles: {r_agg_r: [csv]}.
     Writes summary.md and size_trend.png into outdir; returns their paths."""
@@ -139,8 +146,7 @@ def report(groups, singles, outdir, params=None):
                   "| phi_str | measured slope | chi2 (dof), p | model P_S2 slope |",
                   "|---|---|---|---|"]
         for s0 in PHI_STR[:2]:      # stage 2; at 1.2 the piles enter stage 3
-            pooled_P = [(size,) + mean_sd(x["P"][s0] for r in rows if r["r"] == size
-                                          for x in r["runs"]) for size in sizes]
+            pooled_P = pool_by_size(rows, sizes, lambda x: x["P"][s0])
             pooled_P = [q for q in pooled_P if np.isfinite(q[1]) and q[1] > 0]
             if len(pooled_P) < 2:
                 continue
@@ -153,11 +159,7 @@ def report(groups, singles, outdir, params=None):
                          + (f"{f['chi2']:.3g} ({f['dof']}), {f['p']:.2g}"
                             if f["tested"] and f["dof"] > 0 else "-") + f" | {m['b']:.2f} |")
     # the trend: one point per r_agg (the sets of one size pooled)
-    sizes = sorted({r["r"] for r in rows})
-    pooled = []
-    for size in sizes:
-        vals = [x["c2"] for r in rows if r["r"] == size for x in r["runs"]]
-        pooled.append((size,) + mean_sd(vals))
+    pooled = pool_by_size(rows, sizes, lambda x: x["c2"])
     lines += [""]
     # a size whose piles have not reached stage 2 has no c2: not a point
     missing = [q[0] for q in pooled if not np.isfinite(q[1])]
