@@ -9,10 +9,11 @@ import argparse
 import sys
 
 from .io.readers import FormatError
-from .reports import (friction, model_report, pile_compare, pile_report, single_aggregate,
-                      size_trend)
+from .reports import (friction, model_report, pile_compare, pile_report, pile_width,
+                      single_aggregate, size_trend)
 
-COMMANDS = (model_report, single_aggregate, friction, pile_report, pile_compare, size_trend)
+COMMANDS = (model_report, single_aggregate, friction, pile_report, pile_compare, pile_width,
+            size_trend)
 
 
 def main(argv=None):

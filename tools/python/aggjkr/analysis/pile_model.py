@@ -3,14 +3,15 @@
 (doc/model.rst section 7), as numbers: the aggregate force law fitted to
 single aggregates of the same r_agg (ForceLaw), the measured pressure
 against the model's stages per phi_str (comparison), the c2 and c3 the
-runs imply (implied_constants), and the force between aggregates measured
-in the pile against the law per delta_agg bin (force_bins). pile-report and
-size-trend print and draw them."""
+runs imply (implied_constants), the force between aggregates measured
+in the pile against the law per delta_agg bin (force_bins), and one
+pile's numbers set beside other piles' (run_numbers). pile-report,
+pile-width and size-trend print and draw them."""
 import numpy as np
 from scipy.stats import gmean
 
 from ..physics import fit, model
-from .pile import rows_near, wall_pressure, wall_speed
+from .pile import rows_near, squeeze_tau, wall_pressure, wall_speed
 from .single import mean_sd, summarize, tau_label
 
 PHI_STR_POINTS = (0.3, 0.45, 0.6, 0.8, 1.0, 1.2)
@@ -166,3 +167,30 @@ def force_bins(runs, law):
         out.append((a, b, int(sel.sum()), float(np.median(f[sel])), float(q1), float(q3),
                     float(np.median(model.aggregate_force(d[sel], law.r_agg, p)))))
     return out
+
+
+def run_numbers(run, law, phi_str_points, bins):
+    """One pile's numbers that size-trend and pile-width set beside other
+    piles': c2 and c2_own (implied_constants), F_agg / law per delta_agg bin
+    (bins: (lo, hi) pairs of FORCE_BINS_R edges, grain radii), and at each
+    phi_str point the walls' P, <Z_str> and <delta_agg> (grain radii), means
+    over the rows within +-5% (nan where the run has no such rows); tau."""
+    c = implied_constants([run], law)
+    p = law.params
+    ratio = {(round(a / p.r), round(b / p.r)): med / lf
+             for a, b, n, med, q1, q3, lf in force_bins([run], law) if lf > 0}
+    s = run.curve["phi"] / p.phi_agg
+    P = wall_pressure(run)
+    at = {}
+    for s0 in phi_str_points:
+        sel = rows_near(s, s0)
+        at[s0] = (dict(P=float(np.mean(P[sel])), Z_str=float(np.mean(run.curve["Z_str"][sel])),
+                       delta_agg=float(np.mean(run.curve["delta_agg"][sel])) / p.r)
+                  if sel.any() else dict(P=np.nan, Z_str=np.nan, delta_agg=np.nan))
+    return dict(c2=c["c2"].values["c2"] if "c2" in c else np.nan,
+                c2_own=c.get("c2_own", np.nan),
+                bins={k: ratio.get(k, np.nan) for k in bins},
+                P={s0: at[s0]["P"] for s0 in phi_str_points},
+                Z_str={s0: at[s0]["Z_str"] for s0 in phi_str_points},
+                delta_agg={s0: at[s0]["delta_agg"] for s0 in phi_str_points},
+                tau=squeeze_tau(run))

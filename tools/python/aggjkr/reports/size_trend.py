@@ -15,9 +15,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from scipy import stats
 
-from ..analysis.pile import squeeze_tau
-from ..analysis.pile_model import (STAGE2_WINDOW, ForceLaw, comparison, force_bins,
-                                   implied_constants)
+from ..analysis.pile_model import STAGE2_WINDOW, ForceLaw, run_numbers
 from ..analysis.single import mean_sd
 from ..io.pile_run import PileRun
 from ..physics import model
@@ -26,19 +24,6 @@ from . import plots
 PAPER_C2 = 1.2                 # the paper's, from its 32 r and 64 r piles
 PHI_STR = (0.8, 1.0, 1.2)      # stage-2 pressures compared across sizes
 BINS = ((3, 6), (6, 10))       # delta_agg bins (grain radii) of F_agg / law
-
-
-def per_run(run, law):
-    """c2, c2_own, F_agg / law per BINS and P at PHI_STR of one pile."""
-    c = implied_constants([run], law)
-    bins = {(round(a / law.params.r), round(b / law.params.r)): med / lf
-            for a, b, n, med, q1, q3, lf in force_bins([run], law) if lf > 0}
-    rows = {r["s0"]: r for r in comparison([run], law)}
-    return dict(c2=c["c2"].values["c2"] if "c2" in c else np.nan,
-                c2_own=c.get("c2_own", np.nan),
-                bins={k: bins.get(k, np.nan) for k in BINS},
-                P={s0: rows[s0].get("P", np.nan) if s0 in rows else np.nan for s0 in PHI_STR},
-                tau=squeeze_tau(run))
 
 
 def log_line(r, value, sd, n=None):
@@ -103,7 +88,7 @@ def report(groups, singles, outdir, params=None):
     rows = []
     for label, (r_r, dirs) in groups.items():
         law = ForceLaw(r_r * p.r, singles.get(r_r, ()), p)
-        runs = [per_run(PileRun(d, require_all=False), law) for d in dirs]
+        runs = [run_numbers(PileRun(d, require_all=False), law, PHI_STR, BINS) for d in dirs]
         ms = lambda key: mean_sd(x[key] for x in runs)
         rows.append(dict(label=label, r=r_r, n=len(runs), runs=runs, law=law,
                          c2=ms("c2"), c2_own=ms("c2_own"),

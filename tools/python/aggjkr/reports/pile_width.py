@@ -1,0 +1,193 @@
+# SPDX-License-Identifier: GPL-2.0-only (USER-AGGJKR, as LAMMPS; see LICENSE)
+"""A pile of another width beside seeds of the reference width, at the same
+r_agg and squeeze: does the box's width change what the piles measure
+beyond the seeds' scatter? Per quantity (the walls' P, <Z_str>,
+<delta_agg> and sigma_zz / walls at each phi_str, F_agg / law per delta_agg
+bin, c2 and c2 own), the pile's value, the seeds' mean and sd, and whether
+the value lies inside the seeds' 95% prediction interval: the range where
+one more pile of the seeds' width would fall, mean +- t(0.975, n-1) sd
+sqrt(1 + 1/n) for n seeds. A pile of 4x the area averages over 4x the
+aggregates, so its own scatter is smaller than one seed's: the interval is
+the generous one for it.
+
+    python3 -m aggjkr pile-width DIR --seeds DIR DIR DIR --r-agg 12 \\
+        --single CSV... --out OUTDIR
+"""
+import os
+
+import matplotlib.pyplot as plt
+import numpy as np
+from scipy import stats
+
+from ..analysis.pile import mean_pressure, squeeze_tau
+from ..analysis.pile_model import ForceLaw, run_numbers
+from ..analysis.single import mean_sd
+from ..io.pile_run import PileRun
+from ..io.readers import FormatError
+from ..physics import model
+from . import plots
+
+PHI_STR = (0.3, 0.45, 0.6, 0.8, 1.0, 1.2)
+BINS = ((3, 6), (6, 10))       # delta_agg bins (grain radii) of F_agg / law
+# the squeezes' tau must agree this well, else the comparison is also one of rates
+SAME_TAU = 0.01
+
+
+def box_width(run, r_agg):
+    """The box's side in r_agg (square boxes: sqrt of L_x L_y)."""
+    return float(np.sqrt(run.box_area())) / r_agg
+
+
+def sigma_ratio(run, law, phi_str_points):
+    """sigma_zz of the aggregate contacts over the walls' pressure at each
+    phi_str point, interpolated linearly between the measured states
+    (aggregate-forces.sh, one per restart file); nan outside them or
+    without measured forces."""
+    forces, _ = run.forces()
+    if forces is None or len(forces["step"]) < 2:
+        return {s0: np.nan for s0 in phi_str_points}
+    s = forces["phi"] / law.params.phi_agg
+    walls = 0.5 * (forces["P_top"] + forces["P_bottom"])
+    ratio = np.where(walls > 0, forces["sigma_zz"] / np.where(walls > 0, walls, 1.0), np.nan)
+    order = np.argsort(s)
+    return {s0: float(np.interp(s0, s[order], ratio[order], left=np.nan, right=np.nan))
+            for s0 in phi_str_points}
+
+
+def prediction_interval(values):
+    """(mean, sd, n, half-width) of the 95% prediction interval for one more
+    value drawn as these were: t(0.975, n-1) sd sqrt(1 + 1/n); the
+    half-width is nan with fewer than two values."""
+    m, sd, n = mean_sd(values)
+    half = (float(stats.t.ppf(0.975, n - 1) * sd * np.sqrt(1 + 1 / n))
+            if n >= 2 and np.isfinite(sd) else float("nan"))
+    return m, sd, n, half
+
+
+def quantities(numbers, sigma):
+    """[(name, value)] of one pile: what the table compares, in its order."""
+    q = []
+    for s0 in PHI_STR:
+        q += [(f"P (Pa) at phi_str {s0}", numbers["P"][s0]),
+              (f"<Z_str> at phi_str {s0}", numbers["Z_str"][s0]),
+              (f"<delta_agg> / r at phi_str {s0}", numbers["delta_agg"][s0]),
+              (f"sigma_zz / walls at phi_str {s0}", sigma[s0])]
+    q += [(f"F_agg / law at delta_agg {a}-{b} r", numbers["bins"][(a, b)]) for a, b in BINS]
+    q += [("c2", numbers["c2"]), ("c2 own", numbers["c2_own"])]
+    return q
+
+
+def compare(pile, seeds):
+    """Rows (name, value, mean, sd, n, z, inside) of the pile's quantities
+    against the seeds': z = (value - mean) / sd; inside: True or False where
+    the value lies in or out of the seeds' prediction interval, None where
+    either side is missing."""
+    rows = []
+    for k, (name, value) in enumerate(pile):
+        m, sd, n, half = prediction_interval(s[k][1] for s in seeds)
+        known = np.isfinite(value) and np.isfinite(half)
+        rows.append((name, value, m, sd, n,
+                     (value - m) / sd if known and sd > 0 else np.nan,
+                     bool(abs(value - m) <= half) if known else None))
+    return rows
+
+
+def report(pile_dir, seed_dirs, r_agg_r, singles, outdir, params=None):
+    """Writes summary.md and width.png into outdir; returns their paths."""
+    p = params or model.DEFAULT
+    os.makedirs(outdir, exist_ok=True)
+    law = ForceLaw(r_agg_r * p.r, singles, p)
+    dirs = (pile_dir,) + tuple(seed_dirs)
+    runs = [PileRun(d, require_all=False) for d in dirs]
+    tau0 = squeeze_tau(runs[0])
+    for d, r in zip(dirs[1:], runs[1:]):
+        if not abs(squeeze_tau(r) - tau0) <= SAME_TAU * tau0:
+            raise FormatError(f"{d} is squeezed with tau = {squeeze_tau(r):.4g} s and {pile_dir} "
+                              f"with {tau0:.4g} s: a width comparison needs one squeeze")
+    numbers = [run_numbers(r, law, PHI_STR, BINS) for r in runs]
+    sigmas = [sigma_ratio(r, law, PHI_STR) for r in runs]
+    q = [quantities(n, s) for n, s in zip(numbers, sigmas)]
+    rows = compare(q[0], q[1:])
+    widths = [box_width(r, law.r_agg) for r in runs]
+    g = lambda v: f"{v:.4g}" if np.isfinite(v) else "-"
+    verdict = {True: "inside", False: "**outside**", None: "-"}
+    lines = [f"# A pile {widths[0]:.3g} r_agg wide beside {len(seed_dirs)} of "
+             f"{', '.join(sorted({f'{w:.3g}' for w in widths[1:]}))} r_agg, r_agg = "
+             f"{r_agg_r:g} r", "",
+             f"tau = {tau0:.3g} s. Force law: {law.describe()}.", "",
+             "Each quantity of the pile beside the seeds' mean and sd; z = (pile - mean) / sd. "
+             "'inside': the pile lies in the seeds' 95% prediction interval, mean +- "
+             "t(0.975, n-1) sd sqrt(1 + 1/n), where one more seed would fall. P, <Z_str> and "
+             "<delta_agg>: means over the rows within +-5% of phi_str; sigma_zz / walls: "
+             "interpolated between the restart states whose forces were measured; c2: stage 2 "
+             "(phi_str 0.8-1.25) against P_S2 with the paper's structure laws, c2 own with each "
+             "pile's own <Z_str> and <delta_agg>.", "",
+             "| quantity | pile | seeds, mean ± sd (n) | z | 95% prediction interval |",
+             "|---|---|---|---|---|"]
+    for name, value, m, sd, n, z, inside in rows:
+        lines.append(f"| {name} | {g(value)} | {g(m)} ± {g(sd)} ({n}) | "
+                     f"{f'{z:+.2f}' if np.isfinite(z) else '-'} | {verdict[inside]} |")
+    out = [name for name, *_, inside in rows if inside is False]
+    missing = [name for name, value, *_ in rows if not np.isfinite(value)]
+    lines += [""]
+    c2_row = next(r for r in rows if r[0] == "c2")
+    if c2_row[6] is None:
+        lines += ["c2: not comparable (the pile or the seeds have no stage-2 rows)."]
+    else:
+        lines += [f"c2: {g(c2_row[1])} against {g(c2_row[2])} ± {g(c2_row[3])}, z = "
+                  f"{c2_row[5]:+.2f}: the width changes c2 "
+                  + ("beyond" if c2_row[6] is False else "within") + " the seeds' scatter."]
+    lines += [f"Outside the seeds' interval: {', '.join(out) if out else 'none'}."]
+    if missing:
+        lines += [f"Not reached or not measured by the pile: {', '.join(missing)}."]
+    with open(os.path.join(outdir, "summary.md"), "w") as fh:
+        fh.write("\n".join(lines) + "\n")
+
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7))
+    labels = [f"{widths[0]:.3g} r_agg box"] + [
+        f"{w:.3g} r_agg box, {os.path.basename(os.path.normpath(d))}"
+        for w, d in zip(widths[1:], seed_dirs)]
+    for k, (run, label) in enumerate(zip(runs, labels)):
+        style = dict(color="k", lw=1.8) if k == 0 else dict(lw=0.8, alpha=0.8)
+        s = run.curve["phi"] / p.phi_agg
+        P = mean_pressure(run)
+        ok = P > 0
+        axes[0, 0].plot(s[ok], P[ok], label=label, **style)
+        axes[0, 1].plot(s, run.curve["Z_str"], label=label, **style)
+        axes[1, 0].plot(s, run.curve["delta_agg"] / p.r, label=label, **style)
+        forces, _ = run.forces()
+        if forces is not None:
+            walls = 0.5 * (forces["P_top"] + forces["P_bottom"])
+            ok = walls > 0
+            axes[1, 1].plot(forces["phi"][ok] / p.phi_agg, forces["sigma_zz"][ok] / walls[ok],
+                            "o-", ms=3, label=label, **style)
+    sm = np.linspace(0.25, 1.3, 100)
+    axes[0, 0].plot(sm, np.nan_to_num(model.pressure(sm * p.phi_agg, law.r_agg, law.params)[0],
+                                      nan=0.0), "k:", lw=1, label="model at this r_agg")
+    axes[0, 0].set_yscale("log")
+    axes[0, 0].set_ylabel("P, running mean (Pa)")
+    axes[0, 1].set_ylabel("<Z_str>")
+    axes[1, 0].set_ylabel("<delta_agg> / r")
+    axes[1, 1].set_ylabel("sigma_zz / walls")
+    for ax in axes.flat:
+        ax.set_xlabel("phi_str")
+    axes[0, 0].legend(fontsize=7)
+    return {"summary": os.path.join(outdir, "summary.md"),
+            "figure": plots.finish(fig, os.path.join(outdir, "width.png"))}
+
+
+def _pile_width(a):
+    for path in report(a.dir, a.seeds, a.r_agg, a.single, a.out).values():
+        print(f"wrote {path}")
+
+
+def register(sub):
+    s = sub.add_parser("pile-width", help="a pile of another width beside seeds of the "
+                       "reference width: is the difference beyond the seeds' scatter?")
+    s.add_argument("dir", help="the pile of the other width")
+    s.add_argument("--seeds", nargs="+", required=True, help="piles of the reference width")
+    s.add_argument("--r-agg", type=float, required=True, help="in grain radii")
+    s.add_argument("--single", nargs="+", default=(),
+                   help="single-aggregate force.csv files of this r_agg (its force law)")
+    s.add_argument("--out", required=True)
+    s.set_defaults(run=_pile_width)
