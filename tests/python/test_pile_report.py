@@ -555,3 +555,34 @@ def test_committed_friction_pair_is_one_squeeze_and_redraws(tmp_path):
         x, y = drawn["pressure"].series[r"$P_{\rm top}$"]
         run = pile_run.PileRun(os.path.join(base, name))
         np.testing.assert_allclose(y, run.curve["P_top"], rtol=1e-12)
+
+
+def test_collected_run_reads_as_the_run(tmp_path):
+    """examples/pile-compression/collect.sh: the committed form of a run
+    (large files gzipped, the snapshots asked for, no restart files) reads
+    as the same PileRun as the run directory itself."""
+    import subprocess
+    from conftest import ROOT
+    src = tmp_path / "run"
+    src.mkdir()
+    rows = make_run(src, curve_rows(n=1000))     # compression.txt past 100 KB: gzipped
+    assert os.path.getsize(src / "compression.txt") > 100_000
+    (src / "pile.restart.1000").write_text("not committed")
+    first, last = int(rows[0, 0]), int(rows[::50][-1, 0])
+    script = os.path.join(ROOT, "examples", "pile-compression", "collect.sh")
+    res = subprocess.run(["bash", script, str(src), str(tmp_path / "out")], capture_output=True,
+                         text=True)
+    assert res.returncode == 0, res.stderr
+    out = tmp_path / "out"
+    names = sorted(p.name for p in out.iterdir())
+    assert "compression.txt.gz" in names and "compression.txt" not in names
+    assert [n for n in names if n.startswith("snapshot.")] == sorted(
+        [f"snapshot.{first}.dump.gz", f"snapshot.{last}.dump.gz"])
+    assert not any("restart" in n for n in names)
+    a, b = pile_run.PileRun(str(src)), pile_run.PileRun(str(out))
+    for k in a.curve:
+        np.testing.assert_array_equal(a.curve[k], b.curve[k])
+    assert a.box_area() == b.box_area()
+    # a second collection into the same, non-empty folder is refused
+    res = subprocess.run(["bash", script, str(src), str(out)], capture_output=True, text=True)
+    assert res.returncode != 0 and "not empty" in res.stderr

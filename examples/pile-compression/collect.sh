@@ -1,0 +1,41 @@
+#!/bin/bash
+# The compact outputs of a pile run, as results-aspect/ commits them: the
+# deck's files (compression.txt, totals.txt, angles.txt, section.txt,
+# contacts.dump), forces.txt and the aggforces dumps of aggregate-forces.sh,
+# build.txt and walltime.txt of run.sh, the LAMMPS logs, and the snapshots
+# of the steps given (default: the first and the last). Snapshots, aggforces
+# dumps and logs are gzipped, any other file over 100 KB too (PileRun reads
+# NAME.gz where NAME is absent). Restart files and pile.data are left out.
+#   examples/pile-compression/collect.sh RUNDIR DEST [SNAPSHOT_STEP...]
+set -euo pipefail
+src=$(cd "${1:?usage: collect.sh RUNDIR DEST [SNAPSHOT_STEP...]}" && pwd)
+dest=${2:?usage: collect.sh RUNDIR DEST [SNAPSHOT_STEP...]}
+shift 2
+[ -s "$src/compression.txt" ] || { echo "collect.sh: no compression.txt in $src" >&2; exit 1; }
+if [ -e "$dest" ] && [ -n "$(ls -A "$dest")" ]; then
+  echo "collect.sh: $dest exists and is not empty; remove it first" >&2; exit 1
+fi
+mkdir -p "$dest"
+steps=("$@")
+if [ ${#steps[@]} -eq 0 ]; then
+  all=$(ls "$src" | sed -n 's/^snapshot\.\([0-9]*\)\.dump$/\1/p' | sort -n)
+  [ -n "$all" ] && steps=($(echo "$all" | head -1) $(echo "$all" | tail -1))
+fi
+for f in compression.txt totals.txt angles.txt section.txt contacts.dump forces.txt \
+         build.txt walltime.txt; do
+  [ -e "$src/$f" ] || continue
+  if [ "$(stat -c %s "$src/$f")" -gt 100000 ]; then
+    gzip -9 -c "$src/$f" > "$dest/$f.gz"
+  else
+    cp "$src/$f" "$dest/$f"
+  fi
+done
+for f in "$src"/aggforces.*.dump "$src"/log*.lammps; do
+  [ -e "$f" ] && gzip -9 -c "$f" > "$dest/$(basename "$f").gz"
+done
+for s in $(printf '%s\n' "${steps[@]}" | sort -un); do
+  f="$src/snapshot.$s.dump"
+  [ -e "$f" ] || { echo "collect.sh: no $f" >&2; exit 1; }
+  gzip -9 -c "$f" > "$dest/snapshot.$s.dump.gz"
+done
+ls -la "$dest"
