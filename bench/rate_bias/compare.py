@@ -5,16 +5,22 @@ rate.txt) over the phi range both cover: mean wall pressure, <Z_str>,
 <delta_agg>, <Z> in phi bins, and over the whole overlap. The
 continuation's first --skip-steps steps (default 20000) are left out of
 both: its new wall fix starts without the grains' wall contacts, and the
-wall pressures swing by up to 10x over the first 10-20 rows.
+wall pressures swing by up to 10x over the first 10-20 rows. With
+--stage1 R_AGG (grain radii) it also gives the continuation's stage-1
+table as pile-report does (P at each phi_str with the standard error of
+six blocks of its rows, P_dyn, P_S1): a slow segment that resolves stage 1.
 
-    PYTHONPATH=build/python /usr/bin/python3 bench/rate_bias/compare.py RUN/compression.txt rate.txt [BINS] [--skip-steps N]
+    PYTHONPATH=build/python /usr/bin/python3 bench/rate_bias/compare.py RUN/compression.txt rate.txt [BINS] [--skip-steps N] [--stage1 R_AGG]
 """
 import argparse
+from types import SimpleNamespace
 
 import numpy as np
 
 from aggjkr.io import pile_run
 from aggjkr.io.readers import read_ave_time
+from aggjkr.physics import model
+from aggjkr.reports.pile_report import stage1_lines
 
 
 def main():
@@ -23,6 +29,8 @@ def main():
     ap.add_argument("rate")
     ap.add_argument("bins", nargs="?", type=int, default=4)
     ap.add_argument("--skip-steps", type=int, default=20000)
+    ap.add_argument("--stage1", type=float, metavar="R_AGG",
+                    help="also the continuation's stage-1 table, r_agg in grain radii")
     opt = ap.parse_args()
     base = pile_run.read_curve(opt.curve)
     t = read_ave_time(opt.rate)
@@ -34,6 +42,13 @@ def main():
     kept = other["step"] >= other["step"][0] + max(opt.skip_steps, 1)
     if not kept.any():
         raise SystemExit(f"{opt.rate}: no rows past the first {opt.skip_steps} steps")
+    if opt.stage1:
+        # rate.txt's first columns are compression.txt's: time, L_z, phi, P_top, P_bottom
+        run = SimpleNamespace(curve={n: t[cols[k]][kept] for k, n in
+                                     enumerate(("step", "time", "L_z", "phi", "P_top",
+                                                "P_bottom"))})
+        p = model.DEFAULT
+        print("\n".join(stage1_lines(run, opt.stage1 * p.r, p)).lstrip("\n") + "\n")
     other = {k: v[kept] for k, v in other.items()}
     lo, hi = other["phi"][0], other["phi"][-1]
     edges = np.linspace(lo, hi, opt.bins + 1)

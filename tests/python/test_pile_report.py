@@ -586,3 +586,32 @@ def test_collected_run_reads_as_the_run(tmp_path):
     # a second collection into the same, non-empty folder is refused
     res = subprocess.run(["bash", script, str(src), str(out)], capture_output=True, text=True)
     assert res.returncode != 0 and "not empty" in res.stderr
+
+
+def test_rate_bias_stage1_table_of_a_continuation(tmp_path):
+    """bench/rate_bias/compare.py --stage1: the continuation's stage-1
+    table from rate.txt's columns, past its first --skip-steps steps: a
+    pressure of 777 Pa past them (and 1e6 Pa before, the new wall fix's
+    transient, reaching into the window of phi_str 0.3) reads 777 ± 0 at every phi_str the segment passes."""
+    import subprocess
+    from conftest import ROOT
+    rows = curve_rows(n=2000, phi_end=0.66)
+    write_ave_time(tmp_path / "compression.txt", [f"c{k}" for k in range(12)], rows)
+    seg = rows[(rows[:, 3] / P.phi_agg > 0.25) & (rows[:, 3] / P.phi_agg < 0.62)][:, :9].copy()
+    seg[:, 0] -= seg[0, 0] - 400_000
+    seg[:, 4:6] = 777.0
+    # the transient runs into the window of phi_str 0.3 (+-5%)
+    skip = int(seg[np.argmax(seg[:, 3] / P.phi_agg >= 0.29), 0]) - 400_000
+    seg[seg[:, 0] < 400_000 + skip, 4:6] = 1e6
+    write_ave_time(tmp_path / "rate.txt", [f"r{k}" for k in range(8)], seg, fix="curve")
+    res = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "bench", "rate_bias", "compare.py"),
+                          str(tmp_path / "compression.txt"), str(tmp_path / "rate.txt"),
+                          "--skip-steps", str(skip), "--stage1", str(R_AGG_R)], capture_output=True, text=True,
+                         env=dict(os.environ, PYTHONPATH=os.pathsep.join(
+                             p for p in (os.path.join(ROOT, "tools", "python"),
+                                         os.environ.get("PYTHONPATH")) if p)))
+    assert res.returncode == 0, res.stderr
+    table = {l.split("|")[1].strip(): l.split("|")[2].strip()
+             for l in res.stdout.splitlines() if l.startswith("| 0.")}
+    assert table["0.3"] == table["0.4"] == table["0.5"] == table["0.55"] == "777 ± 0"
+    assert "not reached" in table["0.6"]     # the segment ends at 0.62 < 1.05 x 0.6

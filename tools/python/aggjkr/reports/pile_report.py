@@ -292,7 +292,7 @@ def _pa(x):
     return f"{x:.0f}" if abs(x) < 1e5 else f"{x:.3g}"
 
 
-def _stage1_lines(run, r_agg, p):
+def stage1_lines(run, r_agg, p):
     lines = ["", f"Stage 1: mean P ± the standard error of {STAGE1_BLOCKS} blocks of the rows "
              "within +-5% of each phi_str; where P is under two standard errors, "
              "P / P_S1 is given as a bound ((P + 2 se) / P_S1)", "",
@@ -349,7 +349,7 @@ def summary(run, r_agg, p):
                      + ("below 10% throughout" if not over.any() else
                         f"above 10% at {over.sum()} of {above.sum()} rows (largest phi_str "
                         f"{s[over].max():.3f})"))
-    lines += _stage1_lines(run, r_agg, p)
+    lines += stage1_lines(run, r_agg, p)
     # (a run on one rank has no imbalance to report: fix balance gives 0)
     if (run.totals is not None and len(run.totals["imbalance_before"])
             and np.max(run.totals["imbalance_before"]) > 0):
