@@ -42,7 +42,7 @@ def main():
     kept = other["step"] >= other["step"][0] + max(opt.skip_steps, 1)
     if not kept.any():
         raise SystemExit(f"{opt.rate}: no rows past the first {opt.skip_steps} steps")
-    if opt.stage1:
+    if opt.stage1 is not None:
         # rate.txt's first columns are compression.txt's: time, L_z, phi, P_top, P_bottom
         run = SimpleNamespace(curve={n: t[cols[k]][kept] for k, n in
                                      enumerate(("step", "time", "L_z", "phi", "P_top",

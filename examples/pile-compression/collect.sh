@@ -12,15 +12,21 @@ src=$(cd "${1:?usage: collect.sh RUNDIR DEST [SNAPSHOT_STEP...]}" && pwd)
 dest=${2:?usage: collect.sh RUNDIR DEST [SNAPSHOT_STEP...]}
 shift 2
 [ -s "$src/compression.txt" ] || { echo "collect.sh: no compression.txt in $src" >&2; exit 1; }
-if [ -e "$dest" ] && [ -n "$(ls -A "$dest")" ]; then
+if [ -e "$dest" ] && [ ! -d "$dest" ]; then
+  echo "collect.sh: $dest is not a directory" >&2; exit 1
+elif [ -d "$dest" ] && [ -n "$(ls -A "$dest")" ]; then
   echo "collect.sh: $dest exists and is not empty; remove it first" >&2; exit 1
 fi
-mkdir -p "$dest"
 steps=("$@")
 if [ ${#steps[@]} -eq 0 ]; then
   all=$(ls "$src" | sed -n 's/^snapshot\.\([0-9]*\)\.dump$/\1/p' | sort -n)
   [ -n "$all" ] && steps=($(echo "$all" | head -1) $(echo "$all" | tail -1))
 fi
+# every snapshot asked for is there before anything is written
+for s in "${steps[@]}"; do
+  [ -e "$src/snapshot.$s.dump" ] || { echo "collect.sh: no $src/snapshot.$s.dump" >&2; exit 1; }
+done
+mkdir -p "$dest"
 for f in compression.txt totals.txt angles.txt section.txt contacts.dump forces.txt \
          build.txt walltime.txt; do
   [ -e "$src/$f" ] || continue
@@ -33,9 +39,7 @@ done
 for f in "$src"/aggforces.*.dump "$src"/log*.lammps; do
   [ -e "$f" ] && gzip -9 -c "$f" > "$dest/$(basename "$f").gz"
 done
-for s in $(printf '%s\n' "${steps[@]}" | sort -un); do
-  f="$src/snapshot.$s.dump"
-  [ -e "$f" ] || { echo "collect.sh: no $f" >&2; exit 1; }
-  gzip -9 -c "$f" > "$dest/snapshot.$s.dump.gz"
+for s in "${steps[@]}"; do
+  gzip -9 -c "$src/snapshot.$s.dump" > "$dest/snapshot.$s.dump.gz"
 done
 ls -la "$dest"

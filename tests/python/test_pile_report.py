@@ -568,6 +568,16 @@ def test_collected_run_reads_as_the_run(tmp_path):
     rows = make_run(src, curve_rows(n=1000))     # compression.txt past 100 KB: gzipped
     assert os.path.getsize(src / "compression.txt") > 100_000
     (src / "pile.restart.1000").write_text("not committed")
+    (src / "log.lammps").write_text("LAMMPS (4 Feb 2025)\n")
+    with open(src / "forces.txt", "w") as f:         # one row per measured restart state
+        for r in rows[::50]:
+            f.write(" ".join(f"{v:.10g}" for v in (r[0], r[3], r[2], r[4], r[5], 0.7 * r[4],
+                                                   40, 0, 0, 0, 0, 0)) + "\n")
+    for r in rows[::50]:
+        agg = np.c_[np.ones(3), [2, 3, 4], np.full(3, 2 * R_AGG), np.array([1, 4, 8]) * P.r,
+                    [10, 40, 80], np.zeros((3, 3)), [1e-7, 2e-7, 3e-7]]
+        write_dump(src / f"aggforces.{int(r[0])}.dump", [(int(r[0]), agg)],
+                   [f"c_cont[{k}]" for k in range(1, 10)], [(0, BOX), (0, BOX), (0, r[2])])
     first, last = int(rows[0, 0]), int(rows[::50][-1, 0])
     script = os.path.join(ROOT, "examples", "pile-compression", "collect.sh")
     res = subprocess.run(["bash", script, str(src), str(tmp_path / "out")], capture_output=True,
@@ -579,39 +589,60 @@ def test_collected_run_reads_as_the_run(tmp_path):
     assert [n for n in names if n.startswith("snapshot.")] == sorted(
         [f"snapshot.{first}.dump.gz", f"snapshot.{last}.dump.gz"])
     assert not any("restart" in n for n in names)
+    assert "log.lammps.gz" in names and f"aggforces.{first}.dump.gz" in names
     a, b = pile_run.PileRun(str(src)), pile_run.PileRun(str(out))
     for k in a.curve:
         np.testing.assert_array_equal(a.curve[k], b.curve[k])
     assert a.box_area() == b.box_area()
+    (fa, da), (fb, db) = a.forces(), b.forces()
+    assert fa is not None and sorted(da) == sorted(db) == sorted(int(r[0]) for r in rows[::50])
+    for k in fa:
+        np.testing.assert_array_equal(fa[k], fb[k])
+    for step in da:
+        for k in da[step]:
+            np.testing.assert_array_equal(da[step][k], db[step][k])
     # a second collection into the same, non-empty folder is refused
     res = subprocess.run(["bash", script, str(src), str(out)], capture_output=True, text=True)
     assert res.returncode != 0 and "not empty" in res.stderr
+    # a snapshot step that is not there is refused before anything is written
+    res = subprocess.run(["bash", script, str(src), str(tmp_path / "none"), str(first), "7"],
+                         capture_output=True, text=True)
+    assert res.returncode != 0 and "snapshot.7.dump" in res.stderr
+    assert not (tmp_path / "none").exists()
 
 
 def test_rate_bias_stage1_table_of_a_continuation(tmp_path):
     """bench/rate_bias/compare.py --stage1: the continuation's stage-1
-    table from rate.txt's columns, past its first --skip-steps steps: a
-    pressure of 777 Pa past them (and 1e6 Pa before, the new wall fix's
-    transient, reaching into the window of phi_str 0.3) reads 777 ± 0 at every phi_str the segment passes."""
+    table from rate.txt's columns, past its first --skip-steps steps. The
+    walls carry 700 and 854 Pa past them (and 1e6 Pa before: the new wall
+    fix's transient), so every phi_str whose window the kept rows span reads
+    777 ± 0, with the squeeze's own P_dyn = rho phi (L_z / tau)^2 / 2; the
+    window of phi_str 0.3, where the kept rows start, is not covered."""
     import subprocess
     from conftest import ROOT
     rows = curve_rows(n=2000, phi_end=0.66)
     write_ave_time(tmp_path / "compression.txt", [f"c{k}" for k in range(12)], rows)
     seg = rows[(rows[:, 3] / P.phi_agg > 0.25) & (rows[:, 3] / P.phi_agg < 0.62)][:, :9].copy()
     seg[:, 0] -= seg[0, 0] - 400_000
-    seg[:, 4:6] = 777.0
+    seg[:, 4], seg[:, 5] = 700.0, 854.0
     # the transient runs into the window of phi_str 0.3 (+-5%)
     skip = int(seg[np.argmax(seg[:, 3] / P.phi_agg >= 0.29), 0]) - 400_000
     seg[seg[:, 0] < 400_000 + skip, 4:6] = 1e6
     write_ave_time(tmp_path / "rate.txt", [f"r{k}" for k in range(8)], seg, fix="curve")
     res = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "bench", "rate_bias", "compare.py"),
                           str(tmp_path / "compression.txt"), str(tmp_path / "rate.txt"),
-                          "--skip-steps", str(skip), "--stage1", str(R_AGG_R)], capture_output=True, text=True,
+                          "--skip-steps", str(skip), "--stage1", str(R_AGG_R)],
+                         capture_output=True, text=True,
                          env=dict(os.environ, PYTHONPATH=os.pathsep.join(
                              p for p in (os.path.join(ROOT, "tools", "python"),
                                          os.environ.get("PYTHONPATH")) if p)))
     assert res.returncode == 0, res.stderr
-    table = {l.split("|")[1].strip(): l.split("|")[2].strip()
+    table = {l.split("|")[1].strip(): [c.strip() for c in l.split("|")[2:-1]]
              for l in res.stdout.splitlines() if l.startswith("| 0.")}
-    assert table["0.3"] == table["0.4"] == table["0.5"] == table["0.55"] == "777 ± 0"
-    assert "not reached" in table["0.6"]     # the segment ends at 0.62 < 1.05 x 0.6
+    assert table["0.4"][0] == table["0.5"][0] == table["0.55"][0] == "777 ± 0"
+    assert table["0.3"][0].startswith("not covered")
+    assert "not reached" in table["0.6"][0]     # the segment ends at 0.62 < 1.05 x 0.6
+    s = seg[:, 3] / P.phi_agg
+    sel = np.abs(s - 0.5) <= 0.05 * 0.5
+    hand = np.mean(0.5 * P.rho * seg[sel, 3] * (seg[sel, 2] / TAU) ** 2)
+    assert float(table["0.5"][1]) == pytest.approx(hand, abs=1.0)

@@ -21,26 +21,77 @@ def test_prediction_interval_is_the_textbook_one():
     assert np.isnan(pile_width.prediction_interval([2.0])[3])
 
 
-@pytest.mark.parametrize("factor, inside", [(2.0, True), (4.0, False)])
-def test_c2_of_a_pile_against_the_seeds_scatter(tmp_path, factor, inside):
-    law = pile_model.ForceLaw(R_AGG, [single_csv(tmp_path / "r12-s1.csv")])
+def _seeds(tmp_path, law, factors=(1.8, 2.0, 2.2)):
     seeds = []
-    for k, f in enumerate((1.8, 2.0, 2.2)):
+    for k, f in enumerate(factors):
         stage2_run(tmp_path / f"seed{k}", f, law)
         seeds.append(str(tmp_path / f"seed{k}"))
+    return seeds
+
+
+def _row(text, name):
+    row = next(l for l in text.splitlines() if l.startswith(f"| {name} |"))
+    return [c.strip() for c in row.strip("|").split("|")]
+
+
+# c2 = 1.2 x the factor of P_S2: the seeds' 2.4 ± 0.24, their prediction
+# interval 2.4 ± 4.303 x 0.24 x sqrt(4/3) = 1.21-3.59; 2.5 x gives c2 = 3.0,
+# z = 2.5: inside it, though outside the mean's own 2 sd / sqrt(n)
+@pytest.mark.parametrize("factor, inside", [(2.0, True), (2.5, True), (4.0, False)])
+def test_c2_of_a_pile_against_the_seeds_scatter(tmp_path, factor, inside):
+    law = pile_model.ForceLaw(R_AGG, [single_csv(tmp_path / "r12-s1.csv")])
+    seeds = _seeds(tmp_path, law)
     stage2_run(tmp_path / "pile", factor, law)
     out = pile_width.report(str(tmp_path / "pile"), seeds, R_AGG_R, [str(tmp_path / "r12-s1.csv")],
                             str(tmp_path / "out"))
     text = open(out["summary"]).read()
-    row = next(l for l in text.splitlines() if l.startswith("| c2 |"))
-    cells = [c.strip() for c in row.strip("|").split("|")]
-    # c2 = 1.2 x the factor of P_S2; the seeds' mean 2.4, sd 0.24
+    cells = _row(text, "c2")
     assert float(cells[1]) == pytest.approx(1.2 * factor, rel=1e-3)
     assert cells[2].startswith("2.4 ± 0.24 (3)")
     assert float(cells[3]) == pytest.approx((1.2 * factor - 2.4) / 0.24, abs=0.02)
-    assert cells[4] == ("inside" if inside else "**outside**")
+    half = T_975_2 * 0.24 * np.sqrt(4 / 3)
+    lo, hi = (float(x) for x in cells[4].split(":")[0].split(" to "))
+    assert (lo, hi) == (pytest.approx(2.4 - half, rel=2e-3), pytest.approx(2.4 + half, rel=2e-3))
+    assert cells[4].endswith("inside" if inside else "**outside**")
     assert ("within" if inside else "beyond") + " the seeds' scatter" in text
-    assert "F_agg / law" in text and "sigma_zz / walls at phi_str 1.0 | - |" in text
+    # no forces measured: no sigma_zz or F_agg / law, and said so
+    assert _row(text, "sigma_zz / walls at phi_str 1.0")[1] == "-"
+    assert "Not reached or not measured by the pile: " in text
+
+
+def test_a_pile_stopped_inside_a_window_gives_no_number_there(tmp_path):
+    """A pile cut at phi_str 1.1 spans the windows of 0.8 and 1.0 (+-5%),
+    not that of 1.2 nor the stage-2 window 0.8-1.25 of c2: those are not
+    given (a mean over part of a window would be biased), and said so."""
+    law = pile_model.ForceLaw(R_AGG, [single_csv(tmp_path / "r12-s1.csv")])
+    seeds = _seeds(tmp_path, law)
+    d = tmp_path / "pile"
+    d.mkdir()
+    rows = curve_rows()
+    rows = rows[rows[:, 3] / 0.5 <= 1.1]
+    make_run(d, rows)
+    out = pile_width.report(str(d), seeds, R_AGG_R, [str(tmp_path / "r12-s1.csv")],
+                            str(tmp_path / "out"))
+    text = open(out["summary"]).read()
+    assert _row(text, "P (Pa) at phi_str 1.0")[1] != "-"
+    assert _row(text, "P (Pa) at phi_str 1.2")[1] == "-"
+    assert _row(text, "c2")[1] == "-"
+    assert "c2: not comparable (the pile has no c2" in text
+
+
+def test_one_seed_or_identical_seeds_give_no_interval(tmp_path):
+    """One seed has no sd; three copies of one run have sd 0: neither gives
+    an interval, and the summary says so without printing nan."""
+    law = pile_model.ForceLaw(R_AGG, [single_csv(tmp_path / "r12-s1.csv")])
+    stage2_run(tmp_path / "pile", 2.0, law)
+    (tmp_path / "one").mkdir()
+    one = _seeds(tmp_path / "one", law, (2.0,))
+    for seeds, why in ((one, "1 seed(s)"), ([str(tmp_path / "pile")] * 3, "3 seed(s)")):
+        out = pile_width.report(str(tmp_path / "pile"), seeds, R_AGG_R,
+                                [str(tmp_path / "r12-s1.csv")], str(tmp_path / "out"))
+        text = open(out["summary"]).read()
+        assert f"c2: not comparable ({why} with a c2: an interval needs two or more" in text
+        assert _row(text, "c2")[3:] == ["-", "-"] and "nan" not in text
 
 
 def test_piles_of_different_squeezes_are_refused(tmp_path):

@@ -68,11 +68,16 @@ def running_mean(phi, values, rel=0.05):
     return out
 
 
+def walls_mean(table):
+    """Row by row, the mean of a table's P_top and P_bottom columns (the
+    compression curve, or forces.txt's measured states)."""
+    return 0.5 * (table["P_top"] + table["P_bottom"])
+
+
 def wall_pressure(run):
     """Row by row, the mean of the two walls' pressures, P_top and P_bottom:
     the pressure every report averages."""
-    c = run.curve
-    return 0.5 * (c["P_top"] + c["P_bottom"])
+    return walls_mean(run.curve)
 
 
 def mean_pressure(run):

@@ -17,6 +17,10 @@ from .single import mean_sd, summarize, tau_label
 PHI_STR_POINTS = (0.3, 0.45, 0.6, 0.8, 1.0, 1.2)
 PHI_STAGE3 = 0.64            # the last row of the table: phi >= this
 STAGE2_WINDOW = (0.8, 1.25)  # phi_str rows that imply c2
+# the delta_agg bins (grain radii, edges of FORCE_BINS_R) where piles' F_agg /
+# law are set beside each other: deformed aggregates short of and past the
+# plateau of the single-aggregate law
+FORCE_RATIO_BINS = ((3, 6), (6, 10))
 
 
 class ForceLaw:
@@ -169,27 +173,40 @@ def force_bins(runs, law):
     return out
 
 
-def run_numbers(run, law, phi_str_points, bins):
+def covers(phi_str, lo, hi):
+    """True where the rows span the whole window [lo, hi] of phi_str: a mean
+    over part of a window (a run stopped inside it, or a continuation that
+    starts inside it) is biased, and is not given."""
+    return bool(len(phi_str)) and phi_str.min() <= lo and phi_str.max() >= hi
+
+
+def run_numbers(run, law, phi_str_points=PHI_STR_POINTS, bins=FORCE_RATIO_BINS):
     """One pile's numbers that size-trend and pile-width set beside other
-    piles': c2 and c2_own (implied_constants), F_agg / law per delta_agg bin
-    (bins: (lo, hi) pairs of FORCE_BINS_R edges, grain radii), and at each
-    phi_str point the walls' P, <Z_str> and <delta_agg> (grain radii), means
-    over the rows within +-5% (nan where the run has no such rows); tau."""
-    c = implied_constants([run], law)
+    piles': c2 and c2_own (implied_constants; nan unless the run spans all
+    of STAGE2_WINDOW), F_agg / law per delta_agg bin (bins: (lo, hi) pairs
+    of FORCE_BINS_R edges, grain radii), and at each phi_str point the
+    walls' P, <Z_str> and <delta_agg> (grain radii), means over the rows
+    within +-5% (nan unless the run spans the whole window); tau."""
     p = law.params
-    ratio = {(round(a / p.r), round(b / p.r)): med / lf
-             for a, b, n, med, q1, q3, lf in force_bins([run], law) if lf > 0}
     s = run.curve["phi"] / p.phi_agg
+    c = implied_constants([run], law) if covers(s, *STAGE2_WINDOW) else {}
+    found = force_bins([run], law)
+    ratio = {}
+    for lo, hi in bins:
+        match = [med / lf for a, b, n, med, q1, q3, lf in found
+                 if np.isclose(a / p.r, lo) and np.isclose(b / p.r, hi) and lf > 0]
+        ratio[(lo, hi)] = match[0] if match else np.nan
     P = wall_pressure(run)
     at = {}
     for s0 in phi_str_points:
         sel = rows_near(s, s0)
         at[s0] = (dict(P=float(np.mean(P[sel])), Z_str=float(np.mean(run.curve["Z_str"][sel])),
                        delta_agg=float(np.mean(run.curve["delta_agg"][sel])) / p.r)
-                  if sel.any() else dict(P=np.nan, Z_str=np.nan, delta_agg=np.nan))
+                  if covers(s, 0.95 * s0, 1.05 * s0)
+                  else dict(P=np.nan, Z_str=np.nan, delta_agg=np.nan))
     return dict(c2=c["c2"].values["c2"] if "c2" in c else np.nan,
                 c2_own=c.get("c2_own", np.nan),
-                bins={k: ratio.get(k, np.nan) for k in bins},
+                bins=ratio,
                 P={s0: at[s0]["P"] for s0 in phi_str_points},
                 Z_str={s0: at[s0]["Z_str"] for s0 in phi_str_points},
                 delta_agg={s0: at[s0]["delta_agg"] for s0 in phi_str_points},

@@ -161,10 +161,10 @@ def read_forces(directory):
     """The aggregate-force measurements of a run directory, if any
     (aggregate-forces.sh): (forces.txt as {column: array} in step order,
     {step: contact rows with forces}); (None, {}) where there are none."""
-    path = os.path.join(directory, "forces.txt")
+    path = _gz(os.path.join(directory, "forces.txt"))
     if not os.path.exists(path):
         return None, {}
-    with open(path) as f:
+    with open_text(path) as f:
         a = rows(path, f)
     if not len(a) or a.shape[1] != len(FORCES_TXT_COLUMNS):
         raise FormatError(f"{path}: rows do not match the columns {FORCES_TXT_COLUMNS}")
@@ -188,10 +188,10 @@ NORMAL_FORCES_ONLY = "# tangential wada:"
 def forces_normal_only(directory):
     """True when forces.txt comes from a frictional run: its sigma_zz and
     aggregate forces hold the normal contact forces only."""
-    path = os.path.join(directory, "forces.txt")
+    path = _gz(os.path.join(directory, "forces.txt"))
     if not os.path.exists(path):
         return False
-    with open(path) as f:
+    with open_text(path) as f:
         return any(l.startswith(NORMAL_FORCES_ONLY) for l in f)
 
 

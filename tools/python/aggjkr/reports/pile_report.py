@@ -21,8 +21,8 @@ from matplotlib.patches import Circle
 
 from ..analysis.pile import (first_crossing, mean_pressure, measured_solid_height, nearest,
                              pressure_table, rotation_drop, rows_near, squeeze_tau,
-                             thin_pile_warning, wall_pressure, wall_speed)
-from ..analysis.pile_model import (PHI_STAGE3, STAGE2_WINDOW, ForceLaw, comparison,
+                             thin_pile_warning, wall_pressure, wall_speed, walls_mean)
+from ..analysis.pile_model import (PHI_STAGE3, STAGE2_WINDOW, ForceLaw, comparison, covers,
                                    force_bins, implied_constants, totals_on_curve)
 from ..analysis.single import mean_sd
 from ..io.pile_run import PileRun, read_snapshot
@@ -268,8 +268,9 @@ def stage1_table(run, r_agg, p, phi_str_points=STAGE1_PHI_STR, blocks=STAGE1_BLO
     """[(phi_str, P, standard error, P_dyn, P_S1)]: the mean wall pressure of
     the rows within +-5% of each phi_str, the standard error of the means of
     `blocks` contiguous blocks of those rows, the run's own P_dyn there and
-    the paper's P_S1; nan where the run has not passed the window yet (a
-    job still going: its mean over part of the window would be biased)."""
+    the paper's P_S1; nan where the rows do not span the whole window (a
+    job still going, or a continuation that starts inside it: a mean over
+    part of the window would be biased)."""
     c = run.curve
     s = c["phi"] / p.phi_agg
     P = wall_pressure(run)
@@ -278,7 +279,8 @@ def stage1_table(run, r_agg, p, phi_str_points=STAGE1_PHI_STR, blocks=STAGE1_BLO
     for s0 in phi_str_points:
         sel = rows_near(s, s0, STAGE1_WINDOW)
         s1 = float(model.P_S1(np.array([s0]), r_agg, p)[0])
-        if sel.sum() < blocks or s.max() < (1 + STAGE1_WINDOW) * s0:
+        if sel.sum() < blocks or not covers(s, (1 - STAGE1_WINDOW) * s0,
+                                            (1 + STAGE1_WINDOW) * s0):
             out.append((s0, np.nan, np.nan, np.nan, s1))
             continue
         means = np.array([b.mean() for b in np.array_split(P[sel], blocks)])
@@ -297,9 +299,14 @@ def stage1_lines(run, r_agg, p):
              "within +-5% of each phi_str; where P is under two standard errors, "
              "P / P_S1 is given as a bound ((P + 2 se) / P_S1)", "",
              "| phi_str | P (Pa) | P_dyn (Pa) | P_S1 (Pa) | P / P_S1 |", "|---|---|---|---|---|"]
+    s = run.curve["phi"] / p.phi_agg
     for s0, P, se, dyn, s1 in stage1_table(run, r_agg, p):
         if np.isnan(P):
-            lines.append(f"| {s0:g} | not reached in this run | | {_pa(s1)} | |")
+            why = ("not reached in this run" if s.max() < (1 + STAGE1_WINDOW) * s0
+                   else "not covered: the rows start inside the window"
+                   if s.min() > (1 - STAGE1_WINDOW) * s0
+                   else f"fewer rows than {STAGE1_BLOCKS} blocks")
+            lines.append(f"| {s0:g} | {why} | | {_pa(s1)} | |")
             continue
         ratio = f"< {(P + 2 * se) / s1:.2g}" if P < 2 * se else f"{P / s1:.2g}"
         lines.append(f"| {s0:g} | {_pa(P)} ± {_pa(se)} | {_pa(dyn)} | {_pa(s1)} | {ratio} |")
@@ -451,7 +458,7 @@ def force_check(runs, law):
             npairs += len(t["delta_agg"])
         for k in range(len(forces["step"])):
             rows.append((forces["phi"][k] / p.phi_agg, forces["sigma_zz"][k],
-                         0.5 * (forces["P_top"][k] + forces["P_bottom"][k]),
+                         walls_mean(forces)[k],
                          forces["contacts"][k], forces["outside_pairs"][k],
                          1.0 - 2.0 * law.r_agg / forces["L_z"][k]))
     bins = force_bins(runs, law)
@@ -581,7 +588,7 @@ def fig_contact_stress(path, runs, law):
             continue
         got = True
         s = forces["phi"] / p.phi_agg
-        ax.plot(s, 0.5 * (forces["P_top"] + forces["P_bottom"]), "o", ms=4, mfc="none",
+        ax.plot(s, walls_mean(forces), "o", ms=4, mfc="none",
                 label="walls, (P_top + P_bottom)/2")
         ax.plot(s, forces["sigma_zz"], "x", label="aggregate contacts, sigma_zz")
     if not got:

@@ -19,23 +19,29 @@ import matplotlib.pyplot as plt
 import numpy as np
 from scipy import stats
 
-from ..analysis.pile import mean_pressure, squeeze_tau
-from ..analysis.pile_model import ForceLaw, run_numbers
+from ..analysis.pile import mean_pressure, squeeze_tau, walls_mean
+from ..analysis.pile_model import FORCE_RATIO_BINS, PHI_STR_POINTS, ForceLaw, run_numbers
 from ..analysis.single import mean_sd
 from ..io.pile_run import PileRun
 from ..io.readers import FormatError
 from ..physics import model
 from . import plots
 
-PHI_STR = (0.3, 0.45, 0.6, 0.8, 1.0, 1.2)
-BINS = ((3, 6), (6, 10))       # delta_agg bins (grain radii) of F_agg / law
 # the squeezes' tau must agree this well, else the comparison is also one of rates
 SAME_TAU = 0.01
+# below this phi_str the walls' pressure is near zero against its swings
+# (stage 1 at tau = 1e-5 s is P_dyn), so sigma_zz / walls is noise there
+SIGMA_FROM = 0.6
 
 
 def box_width(run, r_agg):
-    """The box's side in r_agg (square boxes: sqrt of L_x L_y)."""
-    return float(np.sqrt(run.box_area())) / r_agg
+    """The box's side in r_agg (square boxes: sqrt of L_x L_y); nan where the
+    run directory holds neither snapshots nor contacts.dump (the width only
+    labels the report)."""
+    try:
+        return float(np.sqrt(run.box_area())) / r_agg
+    except FormatError:
+        return float("nan")
 
 
 def sigma_ratio(run, law, phi_str_points):
@@ -47,11 +53,11 @@ def sigma_ratio(run, law, phi_str_points):
     if forces is None or len(forces["step"]) < 2:
         return {s0: np.nan for s0 in phi_str_points}
     s = forces["phi"] / law.params.phi_agg
-    walls = 0.5 * (forces["P_top"] + forces["P_bottom"])
+    walls = walls_mean(forces)
     ratio = np.where(walls > 0, forces["sigma_zz"] / np.where(walls > 0, walls, 1.0), np.nan)
     order = np.argsort(s)
     return {s0: float(np.interp(s0, s[order], ratio[order], left=np.nan, right=np.nan))
-            for s0 in phi_str_points}
+            if s0 >= SIGMA_FROM else np.nan for s0 in phi_str_points}
 
 
 def prediction_interval(values):
@@ -67,28 +73,32 @@ def prediction_interval(values):
 def quantities(numbers, sigma):
     """[(name, value)] of one pile: what the table compares, in its order."""
     q = []
-    for s0 in PHI_STR:
+    for s0 in PHI_STR_POINTS:
         q += [(f"P (Pa) at phi_str {s0}", numbers["P"][s0]),
               (f"<Z_str> at phi_str {s0}", numbers["Z_str"][s0]),
-              (f"<delta_agg> / r at phi_str {s0}", numbers["delta_agg"][s0]),
-              (f"sigma_zz / walls at phi_str {s0}", sigma[s0])]
-    q += [(f"F_agg / law at delta_agg {a}-{b} r", numbers["bins"][(a, b)]) for a, b in BINS]
+              (f"<delta_agg> / r at phi_str {s0}", numbers["delta_agg"][s0])]
+        if s0 >= SIGMA_FROM:
+            q += [(f"sigma_zz / walls at phi_str {s0}", sigma[s0])]
+    q += [(f"F_agg / law at delta_agg {a}-{b} r", numbers["bins"][(a, b)])
+          for a, b in FORCE_RATIO_BINS]
     q += [("c2", numbers["c2"]), ("c2 own", numbers["c2_own"])]
     return q
 
 
 def compare(pile, seeds):
-    """Rows (name, value, mean, sd, n, z, inside) of the pile's quantities
-    against the seeds': z = (value - mean) / sd; inside: True or False where
-    the value lies in or out of the seeds' prediction interval, None where
-    either side is missing."""
+    """Rows (name, value, mean, sd, n, z, half, inside) of the pile's
+    quantities against the seeds': z = (value - mean) / sd, half the
+    prediction interval's half-width; inside: True or False where the value
+    lies in or out of the seeds' prediction interval, None where it cannot
+    be said (the pile's value or the seeds' missing, fewer than two seeds,
+    or seeds that agree to round-off, sd <= 1e-12 |mean|, which leave no
+    interval)."""
     rows = []
     for k, (name, value) in enumerate(pile):
         m, sd, n, half = prediction_interval(s[k][1] for s in seeds)
-        known = np.isfinite(value) and np.isfinite(half)
-        rows.append((name, value, m, sd, n,
-                     (value - m) / sd if known and sd > 0 else np.nan,
-                     bool(abs(value - m) <= half) if known else None))
+        known = (np.isfinite(value) and np.isfinite(half) and sd > 1e-12 * abs(m))
+        rows.append((name, value, m, sd, n, (value - m) / sd if known else np.nan,
+                     half, bool(abs(value - m) <= half) if known else None))
     return rows
 
 
@@ -104,49 +114,64 @@ def report(pile_dir, seed_dirs, r_agg_r, singles, outdir, params=None):
         if not abs(squeeze_tau(r) - tau0) <= SAME_TAU * tau0:
             raise FormatError(f"{d} is squeezed with tau = {squeeze_tau(r):.4g} s and {pile_dir} "
                               f"with {tau0:.4g} s: a width comparison needs one squeeze")
-    numbers = [run_numbers(r, law, PHI_STR, BINS) for r in runs]
-    sigmas = [sigma_ratio(r, law, PHI_STR) for r in runs]
+    numbers = [run_numbers(r, law) for r in runs]
+    sigmas = [sigma_ratio(r, law, PHI_STR_POINTS) for r in runs]
     q = [quantities(n, s) for n, s in zip(numbers, sigmas)]
     rows = compare(q[0], q[1:])
     widths = [box_width(r, law.r_agg) for r in runs]
     g = lambda v: f"{v:.4g}" if np.isfinite(v) else "-"
     verdict = {True: "inside", False: "**outside**", None: "-"}
-    lines = [f"# A pile {widths[0]:.3g} r_agg wide beside {len(seed_dirs)} of "
-             f"{', '.join(sorted({f'{w:.3g}' for w in widths[1:]}))} r_agg, r_agg = "
+    w = lambda x: f"{x:.3g}" if np.isfinite(x) else "?"
+    seed_widths = sorted({round(x, 3) for x in widths[1:] if np.isfinite(x)})
+    lines = [f"# A pile {w(widths[0])} r_agg wide beside {len(seed_dirs)} of "
+             f"{', '.join(w(x) for x in seed_widths) or '?'} r_agg, r_agg = "
              f"{r_agg_r:g} r", "",
              f"tau = {tau0:.3g} s. Force law: {law.describe()}.", "",
              "Each quantity of the pile beside the seeds' mean and sd; z = (pile - mean) / sd. "
-             "'inside': the pile lies in the seeds' 95% prediction interval, mean +- "
-             "t(0.975, n-1) sd sqrt(1 + 1/n), where one more seed would fall. P, <Z_str> and "
-             "<delta_agg>: means over the rows within +-5% of phi_str; sigma_zz / walls: "
+             "The seeds' 95% prediction interval, mean +- t(0.975, n-1) sd sqrt(1 + 1/n), is "
+             "where one more seed would fall (with three seeds, +-4.97 sd): 'inside' or "
+             "'outside' says where the pile lies. P, <Z_str> and <delta_agg>: means over the "
+             "rows within +-5% of phi_str (only where a run spans the whole window); "
+             f"sigma_zz / walls (from phi_str {SIGMA_FROM:g}, where the walls bear load): "
              "interpolated between the restart states whose forces were measured; c2: stage 2 "
              "(phi_str 0.8-1.25) against P_S2 with the paper's structure laws, c2 own with each "
              "pile's own <Z_str> and <delta_agg>.", "",
-             "| quantity | pile | seeds, mean ± sd (n) | z | 95% prediction interval |",
+             "| quantity | pile | seeds, mean ± sd (n) | z | seeds' 95% prediction interval |",
              "|---|---|---|---|---|"]
-    for name, value, m, sd, n, z, inside in rows:
+    for name, value, m, sd, n, z, half, inside in rows:
+        where = (f"{g(m - half)} to {g(m + half)}: {verdict[inside]}" if inside is not None
+                 else "-")
         lines.append(f"| {name} | {g(value)} | {g(m)} ± {g(sd)} ({n}) | "
-                     f"{f'{z:+.2f}' if np.isfinite(z) else '-'} | {verdict[inside]} |")
-    out = [name for name, *_, inside in rows if inside is False]
-    missing = [name for name, value, *_ in rows if not np.isfinite(value)]
+                     f"{f'{z:+.2f}' if np.isfinite(z) else '-'} | {where} |")
+    out = [r[0] for r in rows if r[-1] is False]
+    missing = [r[0] for r in rows if not np.isfinite(r[1])]
+    untested = [r[0] for r in rows if np.isfinite(r[1]) and r[-1] is None]
     lines += [""]
-    c2_row = next(r for r in rows if r[0] == "c2")
-    if c2_row[6] is None:
-        lines += ["c2: not comparable (the pile or the seeds have no stage-2 rows)."]
+    name, value, m, sd, n, z, half, inside = next(r for r in rows if r[0] == "c2")
+    if inside is None:
+        why = ("the pile has no c2 (its rows do not span phi_str 0.8-1.25)"
+               if not np.isfinite(value) else
+               f"{n} seed(s) with a c2: an interval needs two or more that differ")
+        lines += [f"c2: not comparable ({why})."]
     else:
-        lines += [f"c2: {g(c2_row[1])} against {g(c2_row[2])} ± {g(c2_row[3])}, z = "
-                  f"{c2_row[5]:+.2f}: the width changes c2 "
-                  + ("beyond" if c2_row[6] is False else "within") + " the seeds' scatter."]
-    lines += [f"Outside the seeds' interval: {', '.join(out) if out else 'none'}."]
+        lines += [f"c2: {g(value)} against {g(m)} ± {g(sd)} over {n} seeds, z = {z:+.2f}: the "
+                  "width changes c2 " + ("beyond" if inside is False else "within")
+                  + " the seeds' scatter."]
+    lines += [f"Outside the seeds' interval: {', '.join(out) if out else 'none'} (of "
+              f"{sum(r[-1] is not None for r in rows)} quantities compared; at 95% about one "
+              "in twenty lies outside by chance, and the quantities are correlated)."]
     if missing:
         lines += [f"Not reached or not measured by the pile: {', '.join(missing)}."]
+    if untested:
+        lines += [f"No interval from the seeds (fewer than two values, or none that differ): "
+                  f"{', '.join(untested)}."]
     with open(os.path.join(outdir, "summary.md"), "w") as fh:
         fh.write("\n".join(lines) + "\n")
 
     fig, axes = plt.subplots(2, 2, figsize=(10, 7))
-    labels = [f"{widths[0]:.3g} r_agg box"] + [
-        f"{w:.3g} r_agg box, {os.path.basename(os.path.normpath(d))}"
-        for w, d in zip(widths[1:], seed_dirs)]
+    labels = [f"{w(widths[0])} r_agg box"] + [
+        f"{w(x)} r_agg box, {os.path.basename(os.path.normpath(d))}"
+        for x, d in zip(widths[1:], seed_dirs)]
     for k, (run, label) in enumerate(zip(runs, labels)):
         style = dict(color="k", lw=1.8) if k == 0 else dict(lw=0.8, alpha=0.8)
         s = run.curve["phi"] / p.phi_agg
@@ -157,7 +182,7 @@ def report(pile_dir, seed_dirs, r_agg_r, singles, outdir, params=None):
         axes[1, 0].plot(s, run.curve["delta_agg"] / p.r, label=label, **style)
         forces, _ = run.forces()
         if forces is not None:
-            walls = 0.5 * (forces["P_top"] + forces["P_bottom"])
+            walls = walls_mean(forces)
             ok = walls > 0
             axes[1, 1].plot(forces["phi"][ok] / p.phi_agg, forces["sigma_zz"][ok] / walls[ok],
                             "o-", ms=3, label=label, **style)

@@ -15,7 +15,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from scipy import stats
 
-from ..analysis.pile_model import STAGE2_WINDOW, ForceLaw, run_numbers
+from ..analysis.pile_model import FORCE_RATIO_BINS, STAGE2_WINDOW, ForceLaw, run_numbers
 from ..analysis.single import mean_sd
 from ..io.pile_run import PileRun
 from ..physics import model
@@ -23,7 +23,7 @@ from . import plots
 
 PAPER_C2 = 1.2                 # the paper's, from its 32 r and 64 r piles
 PHI_STR = (0.8, 1.0, 1.2)      # stage-2 pressures compared across sizes
-BINS = ((3, 6), (6, 10))       # delta_agg bins (grain radii) of F_agg / law
+BINS = FORCE_RATIO_BINS        # delta_agg bins (grain radii) of F_agg / law
 
 
 def log_line(r, value, sd, n=None):
