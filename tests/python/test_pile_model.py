@@ -182,3 +182,16 @@ def test_size_trend_power_fit_weights_and_widening():
     assert not k["tested"] and np.isnan(k["chi2"]) and np.isnan(k["p"])
     assert k["b"] == pytest.approx(b, rel=1e-9)
     assert k["b_sd"] == pytest.approx(np.sqrt(cov[0, 0]), rel=1e-9)
+
+
+def test_size_trend_keeps_piles_of_another_width_out_of_the_trend():
+    """A set of another box width (size-trend --wide) has its own rows but
+    is not pooled with the seeds of its size: the trend is one width's."""
+    from aggjkr.reports import size_trend
+    rows = [dict(r=12, pooled=True, runs=[{"c2": 2.0}, {"c2": 3.0}]),
+            dict(r=12, pooled=False, runs=[{"c2": 100.0}]),
+            dict(r=16, pooled=True, runs=[{"c2": 1.5}])]
+    (r12, m12, sd12, n12), (r16, m16, _, n16) = size_trend.pool_by_size(
+        rows, [12, 16], lambda x: x["c2"])
+    assert (r12, m12, n12, r16, m16, n16) == (12, 2.5, 2, 16, 1.5, 1)
+    assert sd12 == pytest.approx(np.std([2.0, 3.0], ddof=1))

@@ -74,23 +74,29 @@ def power_fit(r, c2, sd, n=None):
 
 
 def pool_by_size(rows, sizes, value):
-    """(r_agg, mean, sd, n) of value(run) over the runs of every set of each
-    size: the sets of one size pooled."""
-    return [(size,) + mean_sd(value(x) for r in rows if r["r"] == size for x in r["runs"])
+    """(r_agg, mean, sd, n) of value(run) over the runs of every pooled set
+    of each size (the sets of one size pooled; a set of another box width
+    is shown beside them but not pooled: the trend is one width's)."""
+    return [(size,) + mean_sd(value(x) for r in rows if r["r"] == size and r["pooled"]
+                              for x in r["runs"])
             for size in sizes]
 
 
 def report(groups, singles, outdir, params=None):
-    """groups: {label: (r_agg_r, [dirs])}; singles: {r_agg_r: [csv]}.
-    Writes summary.md and size_trend.png into outdir; returns their paths."""
+    """groups: {label: (r_agg_r, [dirs]) or (r_agg_r, [dirs], pooled)};
+    singles: {r_agg_r: [csv]}. A set with pooled False (piles of another
+    width) has its own rows in the tables and the figure, and stays out of
+    the trend and the slopes. Writes summary.md and size_trend.png into
+    outdir; returns their paths."""
     p = params or model.DEFAULT
     os.makedirs(outdir, exist_ok=True)
     rows = []
-    for label, (r_r, dirs) in groups.items():
+    for label, (r_r, dirs, *pooled) in groups.items():
         law = ForceLaw(r_r * p.r, singles.get(r_r, ()), p)
         runs = [run_numbers(PileRun(d, require_all=False), law, PHI_STR, BINS) for d in dirs]
         ms = lambda key: mean_sd(x[key] for x in runs)
         rows.append(dict(label=label, r=r_r, n=len(runs), runs=runs, law=law,
+                         pooled=pooled[0] if pooled else True,
                          c2=ms("c2"), c2_own=ms("c2_own"),
                          bins={k: mean_sd(x["bins"][k] for x in runs)
                                for k in BINS},
@@ -122,7 +128,7 @@ def report(groups, singles, outdir, params=None):
             f"{float(model.P_S2(s0, big * p.r)):.3g}" for s0 in PHI_STR) + " |")
     # does the stage-2 pressure depend on r_agg? The slope of ln P over the
     # sizes against that of the model's P_S2 (paper's laws) at the same sizes
-    sizes = sorted({r["r"] for r in rows})
+    sizes = sorted({r["r"] for r in rows if r["pooled"]})
     if len(sizes) >= 2:
         lines += ["", "d ln P / d ln r_agg over the sizes (each size's runs pooled, weighted "
                   "as the c2 fit below), against the paper's model P_S2 at the same sizes "
@@ -241,7 +247,10 @@ def _size_trend(a):
         label = f"{r_r:g} r" if f"{r_r:g} r" not in groups else f"{r_r:g} r ({len(groups)})"
         groups[label] = (r_r, dirs)
     for spec in a.wide or ():
-        groups[f"{float(spec[0]):g} r, wide"] = (float(spec[0]), spec[1:])
+        r_r, dirs = float(spec[0]), spec[1:]
+        area = PileRun(dirs[0], require_all=False).box_area()
+        groups[f"{r_r:g} r, box {np.sqrt(area) / (r_r * model.DEFAULT.r):.3g} r_agg"] = (
+            r_r, dirs, False)
     singles = {float(spec[0]): spec[1:] for spec in a.single or ()}
     for path in report(groups, singles, a.out).values():
         print(f"wrote {path}")
@@ -253,7 +262,8 @@ def register(sub):
     s.add_argument("--runs", nargs="+", action="append", required=True,
                    metavar=("R_AGG", "DIR"), help="r_agg (grain radii), then its pile runs")
     s.add_argument("--wide", nargs="+", action="append", metavar=("R_AGG", "DIR"),
-                   help="piles of another width, shown as their own set")
+                   help="piles of another box width: shown as their own set, not pooled "
+                   "into the trend")
     s.add_argument("--single", nargs="+", action="append", metavar=("R_AGG", "CSV"),
                    help="r_agg, then single-aggregate force.csv files (its force law)")
     s.add_argument("--out", required=True)
