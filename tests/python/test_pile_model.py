@@ -195,3 +195,26 @@ def test_size_trend_keeps_piles_of_another_width_out_of_the_trend():
         rows, [12, 16], lambda x: x["c2"])
     assert (r12, m12, n12, r16, m16, n16) == (12, 2.5, 2, 16, 1.5, 1)
     assert sd12 == pytest.approx(np.std([2.0, 3.0], ddof=1))
+
+
+def test_force_bins_over_the_states_of_one_stage(tmp_path):
+    """force_bins with a phi_str window takes the measured states in it and
+    no other: two states, at phi_str 0.5 (pairs at 4 r carrying 1 uN) and
+    1.0 (2 uN); over 0.8-1.25 the 3-6 r median is 2 uN, over all 1.5 uN."""
+    from test_pile_report import BOX, write_dump
+    d = tmp_path / "run"
+    d.mkdir()
+    make_run(d)
+    law = pile_model.ForceLaw(R_AGG, [single_csv(tmp_path / "r12-s1.csv")])
+    with open(d / "forces.txt", "w") as f:
+        for step, s, F in ((1000, 0.5, 1e-6), (2000, 1.0, 2e-6)):
+            f.write(f"{step} {s * P.phi_agg} 1e-5 0 0 0 3 0 0 0 0 0\n")
+            rows = np.c_[np.ones(3), [2, 3, 4], np.full(3, 2 * R_AGG), np.full(3, 4 * P.r),
+                         np.zeros(3), np.zeros((3, 3)), np.full(3, F)]
+            write_dump(d / f"aggforces.{step}.dump", [(step, rows)],
+                       [f"c_cont[{k}]" for k in range(1, 10)], [(0, BOX), (0, BOX), (0, 1e-5)])
+    run = pile_run.PileRun(str(d))
+    med = lambda window: next(b[3] for b in pile_model.force_bins([run], law, window)
+                              if np.isclose(b[0], 3 * P.r))
+    assert med((0.8, 1.25)) == pytest.approx(2e-6)
+    assert med(None) == pytest.approx(1.5e-6)

@@ -144,18 +144,25 @@ def implied_constants(runs, law):
 FORCE_BINS_R = (0, 1.5, 3, 6, 10, 15, 25, 40)    # delta_agg bin edges, grain radii
 
 
-def force_bins(runs, law):
+def force_bins(runs, law, phi_str_window=None):
     """The force between aggregates measured in the pile against the
     single-aggregate law, per delta_agg bin (FORCE_BINS_R) over every
-    measured state of the runs: (lo, hi, pairs, median F, 25%, 75%, median
-    law) for bins of 3 pairs or more. [] without measured forces."""
+    measured state of the runs (or those whose phi_str lies in
+    phi_str_window, (lo, hi): piles whose restart states fall at other
+    phi_str are then compared over the same stage, not over another mix of
+    stages): (lo, hi, pairs, median F, 25%, 75%, median law) for bins of 3
+    pairs or more. [] without measured forces."""
     p = law.params
     d_all, f_all = [], []
     for run in runs:
         forces, dumps = run.forces()
         if forces is None:
             continue
-        for t in dumps.values():
+        s_at = dict(zip(forces["step"].astype(int), forces["phi"] / p.phi_agg))
+        for step, t in dumps.items():
+            if phi_str_window is not None and not (
+                    step in s_at and phi_str_window[0] <= s_at[step] <= phi_str_window[1]):
+                continue
             d_all.append(t["delta_agg"])
             f_all.append(t["F_n"])
     if not d_all:
@@ -180,17 +187,19 @@ def covers(phi_str, lo, hi):
     return bool(len(phi_str)) and phi_str.min() <= lo and phi_str.max() >= hi
 
 
-def run_numbers(run, law, phi_str_points=PHI_STR_POINTS, bins=FORCE_RATIO_BINS):
+def run_numbers(run, law, phi_str_points=PHI_STR_POINTS, bins=FORCE_RATIO_BINS,
+                force_window=None):
     """One pile's numbers that size-trend and pile-width set beside other
     piles': c2 and c2_own (implied_constants; nan unless the run spans all
     of STAGE2_WINDOW), F_agg / law per delta_agg bin (bins: (lo, hi) pairs
-    of FORCE_BINS_R edges, grain radii), and at each phi_str point the
-    walls' P, <Z_str> and <delta_agg> (grain radii), means over the rows
-    within +-5% (nan unless the run spans the whole window); tau."""
+    of FORCE_BINS_R edges, grain radii; over the measured states in
+    force_window of phi_str, or all), and at each phi_str point the walls'
+    P, <Z_str> and <delta_agg> (grain radii), means over the rows within
+    +-5% (nan unless the run spans the whole window); tau."""
     p = law.params
     s = run.curve["phi"] / p.phi_agg
     c = implied_constants([run], law) if covers(s, *STAGE2_WINDOW) else {}
-    found = force_bins([run], law)
+    found = force_bins([run], law, force_window)
     ratio = {}
     for lo, hi in bins:
         match = [med / lf for a, b, n, med, q1, q3, lf in found

@@ -20,7 +20,8 @@ import numpy as np
 from scipy import stats
 
 from ..analysis.pile import mean_pressure, squeeze_tau, walls_mean
-from ..analysis.pile_model import FORCE_RATIO_BINS, PHI_STR_POINTS, ForceLaw, run_numbers
+from ..analysis.pile_model import (FORCE_RATIO_BINS, PHI_STR_POINTS, STAGE2_WINDOW, ForceLaw,
+                                   run_numbers)
 from ..analysis.single import mean_sd
 from ..io.pile_run import PileRun
 from ..io.readers import FormatError
@@ -79,8 +80,8 @@ def quantities(numbers, sigma):
               (f"<delta_agg> / r at phi_str {s0}", numbers["delta_agg"][s0])]
         if s0 >= SIGMA_FROM:
             q += [(f"sigma_zz / walls at phi_str {s0}", sigma[s0])]
-    q += [(f"F_agg / law at delta_agg {a}-{b} r", numbers["bins"][(a, b)])
-          for a, b in FORCE_RATIO_BINS]
+    q += [(f"F_agg / law at delta_agg {a}-{b} r, states at phi_str {STAGE2_WINDOW[0]:g}-"
+           f"{STAGE2_WINDOW[1]:g}", numbers["bins"][(a, b)]) for a, b in FORCE_RATIO_BINS]
     q += [("c2", numbers["c2"]), ("c2 own", numbers["c2_own"])]
     return q
 
@@ -114,7 +115,11 @@ def report(pile_dir, seed_dirs, r_agg_r, singles, outdir, params=None):
         if not abs(squeeze_tau(r) - tau0) <= SAME_TAU * tau0:
             raise FormatError(f"{d} is squeezed with tau = {squeeze_tau(r):.4g} s and {pile_dir} "
                               f"with {tau0:.4g} s: a width comparison needs one squeeze")
-    numbers = [run_numbers(r, law) for r in runs]
+    # F_agg / law over the states in stage 2 only: the piles' restart states
+    # fall at other phi_str (another RBD phi), and a median over all of them
+    # weighs stage 3, where confined pairs carry far more, by how many
+    # states each pile has there
+    numbers = [run_numbers(r, law, force_window=STAGE2_WINDOW) for r in runs]
     sigmas = [sigma_ratio(r, law, PHI_STR_POINTS) for r in runs]
     q = [quantities(n, s) for n, s in zip(numbers, sigmas)]
     rows = compare(q[0], q[1:])
@@ -133,7 +138,9 @@ def report(pile_dir, seed_dirs, r_agg_r, singles, outdir, params=None):
              "'outside' says where the pile lies. P, <Z_str> and <delta_agg>: means over the "
              "rows within +-5% of phi_str (only where a run spans the whole window); "
              f"sigma_zz / walls (from phi_str {SIGMA_FROM:g}, where the walls bear load): "
-             "interpolated between the restart states whose forces were measured; c2: stage 2 "
+             "interpolated between the restart states whose forces were measured (100,000 "
+             "steps apart: a ratio that changes fast between them is blurred); F_agg / law: "
+             "the median over the pairs of the measured states in stage 2 only; c2: stage 2 "
              "(phi_str 0.8-1.25) against P_S2 with the paper's structure laws, c2 own with each "
              "pile's own <Z_str> and <delta_agg>.", "",
              "| quantity | pile | seeds, mean ± sd (n) | z | seeds' 95% prediction interval |",
