@@ -197,10 +197,9 @@ def test_size_trend_keeps_piles_of_another_width_out_of_the_trend():
     assert sd12 == pytest.approx(np.std([2.0, 3.0], ddof=1))
 
 
-def test_force_bins_over_the_states_of_one_stage(tmp_path):
-    """force_bins with a phi_str window takes the measured states in it and
-    no other: two states, at phi_str 0.5 (pairs at 4 r carrying 1 uN) and
-    1.0 (2 uN); over 0.8-1.25 the 3-6 r median is 2 uN, over all 1.5 uN."""
+def two_state_run(tmp_path):
+    """A run with forces measured at two states: phi_str 0.5 (three pairs at
+    delta_agg = 4 r carrying 1 uN) and 1.0 (2 uN); its force law."""
     from test_pile_report import BOX, write_dump
     d = tmp_path / "run"
     d.mkdir()
@@ -213,7 +212,13 @@ def test_force_bins_over_the_states_of_one_stage(tmp_path):
                          np.zeros(3), np.zeros((3, 3)), np.full(3, F)]
             write_dump(d / f"aggforces.{step}.dump", [(step, rows)],
                        [f"c_cont[{k}]" for k in range(1, 10)], [(0, BOX), (0, BOX), (0, 1e-5)])
-    run = pile_run.PileRun(str(d))
+    return pile_run.PileRun(str(d)), law
+
+
+def test_force_bins_over_the_states_of_one_stage(tmp_path):
+    """force_bins with a phi_str window takes the measured states in it and
+    no other: over 0.8-1.25 the 3-6 r median is 2 uN, over all 1.5 uN."""
+    run, law = two_state_run(tmp_path)
     med = lambda window: next(b[3] for b in pile_model.force_bins([run], law, window)
                               if np.isclose(b[0], 3 * P.r))
     assert med((0.8, 1.25)) == pytest.approx(2e-6)

@@ -8,7 +8,8 @@ import pytest
 from aggjkr.io.readers import FormatError
 from aggjkr.reports import pile_width
 from aggjkr.analysis import pile_model
-from test_pile_model import single_csv, stage2_run
+from aggjkr.physics import model
+from test_pile_model import single_csv, stage2_run, two_state_run
 from test_pile_report import R_AGG, R_AGG_R, TAU, curve_rows, make_run
 
 T_975_2 = 4.303      # Student's t, 97.5% point, 2 degrees of freedom (a table's value)
@@ -105,3 +106,16 @@ def test_piles_of_different_squeezes_are_refused(tmp_path):
     make_run(e)
     with pytest.raises(FormatError, match=f"tau = {2 * TAU:.4g} s .* needs one squeeze"):
         pile_width.report(str(e), [str(d)], R_AGG_R, [], str(tmp_path / "out"))
+
+
+def test_states_table_lists_each_state_from_stage_2(tmp_path):
+    """The state-by-state F_agg / law: the state at phi_str 1.0 alone (0.5
+    is before stage 2), with its 3 pairs at 4 r and 2 uN over the law."""
+    run, law = two_state_run(tmp_path)
+    (s, by_bin), = pile_width.states_table(run, law)
+    assert s == pytest.approx(1.0)
+    n, ratio = by_bin[(3, 6)]
+    assert n == 3
+    assert ratio == pytest.approx(2e-6 / float(model.aggregate_force(4 * model.DEFAULT.r, R_AGG,
+                                                                     law.params)), rel=1e-9)
+    assert by_bin[(6, 10)][0] == 0 and np.isnan(by_bin[(6, 10)][1])

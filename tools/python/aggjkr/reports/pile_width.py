@@ -21,7 +21,7 @@ from scipy import stats
 
 from ..analysis.pile import mean_pressure, squeeze_tau, walls_mean
 from ..analysis.pile_model import (FORCE_RATIO_BINS, PHI_STR_POINTS, STAGE2_WINDOW, ForceLaw,
-                                   run_numbers)
+                                   force_bins, run_numbers)
 from ..analysis.single import mean_sd
 from ..io.pile_run import PileRun
 from ..io.readers import FormatError
@@ -59,6 +59,26 @@ def sigma_ratio(run, law, phi_str_points):
     order = np.argsort(s)
     return {s0: float(np.interp(s0, s[order], ratio[order], left=np.nan, right=np.nan))
             if s0 >= SIGMA_FROM else np.nan for s0 in phi_str_points}
+
+
+def states_table(run, law, from_phi_str=STAGE2_WINDOW[0]):
+    """[(phi_str, {bin: (pairs, F_agg / law)})] per measured state from
+    from_phi_str on: the force ratio state by state, so that piles whose
+    restart states fall at other phi_str are compared where they match."""
+    forces, _ = run.forces()
+    if forces is None:
+        return []
+    out = []
+    for s in sorted(forces["phi"] / law.params.phi_agg):
+        if s < from_phi_str:
+            continue
+        found = force_bins([run], law, (s * (1 - 1e-9), s * (1 + 1e-9)))
+        out.append((float(s), {(lo, hi): next(((n, med / lf) for a, b, n, med, q1, q3, lf in found
+                                               if np.isclose(a / law.params.r, lo)
+                                               and np.isclose(b / law.params.r, hi) and lf > 0),
+                                              (0, np.nan))
+                               for lo, hi in FORCE_RATIO_BINS}))
+    return out
 
 
 def prediction_interval(values):
@@ -172,6 +192,15 @@ def report(pile_dir, seed_dirs, r_agg_r, singles, outdir, params=None):
     if untested:
         lines += [f"No interval from the seeds (fewer than two values, or none that differ): "
                   f"{', '.join(untested)}."]
+    lines += ["", "F_agg / law state by state (pairs in the bin, median / law) from phi_str "
+              f"{STAGE2_WINDOW[0]:g}: the piles' restart states fall at other phi_str, so the "
+              "pooled rows above mix the stages differently; compare at matching phi_str:", "",
+              "| pile | phi_str | " + " | ".join(f"delta_agg {a}-{b} r" for a, b in FORCE_RATIO_BINS)
+              + " |", "|---|---|" + "---|" * len(FORCE_RATIO_BINS)]
+    for d, run in zip(dirs, runs):
+        for s, by_bin in states_table(run, law):
+            lines.append(f"| {os.path.basename(os.path.normpath(d))} | {s:.3f} | " + " | ".join(
+                f"{by_bin[k][0]}, {g(by_bin[k][1])}" for k in FORCE_RATIO_BINS) + " |")
     with open(os.path.join(outdir, "summary.md"), "w") as fh:
         fh.write("\n".join(lines) + "\n")
 
