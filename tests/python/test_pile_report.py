@@ -325,12 +325,13 @@ def test_read_dump_refuses_truncated_block(tmp_path):
         pile_run.read_dump(str(tmp_path / "d.dump"))
 
 
-@pytest.mark.parametrize("r_agg_r, seeds, tau", [(12, (1, 2, 3), "1e-5"), (16, (1,), "1e-5"),
-                                                 (12, (1,), "2.5e-5")])
-def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path, r_agg_r, seeds, tau):
+@pytest.mark.parametrize("r_agg_r, names, tau", [
+    (12, ("r12-s1-t1e-5", "r12-s2-t1e-5", "r12-s3-t1e-5"), "1e-5"), (16, ("r16-s1-t1e-5",), "1e-5"),
+    (12, ("r12-s1-t2.5e-5",), "2.5e-5"), (12, ("r12-box8.5-s1-t1e-5",), "1e-5")])
+def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path, r_agg_r, names, tau):
     """examples/pile-compression/results-aspect: three seeds of 12 r and one
-    of 16 r at the paper's aspect, and seed 1 of 12 r squeezed 2.5x more
-    slowly. Facts that a wrong commit would break:
+    of 16 r at the paper's aspect, seed 1 of 12 r squeezed 2.5x more
+    slowly, and a 12 r pile of twice the area at the same aspect. Facts that a wrong commit would break:
     the solid height N (4 pi/3) r_agg^3 / L^2 is the paper's 5.82 r_agg (L_z
     phi is constant through the squeeze), the squeeze is exp with the
     stated tau, the runs reach stage 3, and in stage 2 the two walls feel
@@ -339,7 +340,7 @@ def test_reference_runs_keep_the_papers_aspect_and_redraw(tmp_path, r_agg_r, see
     included."""
     from conftest import ROOT
     base = os.path.join(ROOT, "examples", "pile-compression", "results-aspect")
-    dirs = [os.path.join(base, f"r{r_agg_r}-s{k}-t{tau}") for k in seeds]
+    dirs = [os.path.join(base, name) for name in names]
     r_agg = r_agg_r * P.r
     for d in dirs:
         run = pile_run.PileRun(d, require_all=False)
