@@ -180,6 +180,18 @@ def force_bins(runs, law, phi_str_window=None):
     return out
 
 
+def bin_ratios(found, bins, r):
+    """{(lo, hi): (pairs, median F_agg / median law)} of force_bins' rows for
+    the bins given in grain radii (r: the grain radius), matched by value;
+    (0, nan) for a bin with too few pairs or no law there."""
+    out = {}
+    for lo, hi in bins:
+        match = [(n, med / lf) for a, b, n, med, q1, q3, lf in found
+                 if np.isclose(a / r, lo) and np.isclose(b / r, hi) and lf > 0]
+        out[(lo, hi)] = match[0] if match else (0, np.nan)
+    return out
+
+
 def covers(phi_str, lo, hi):
     """True where the rows span the whole window [lo, hi] of phi_str: a mean
     over part of a window (a run stopped inside it, or a continuation that
@@ -199,12 +211,8 @@ def run_numbers(run, law, phi_str_points=PHI_STR_POINTS, bins=FORCE_RATIO_BINS,
     p = law.params
     s = run.curve["phi"] / p.phi_agg
     c = implied_constants([run], law) if covers(s, *STAGE2_WINDOW) else {}
-    found = force_bins([run], law, force_window)
-    ratio = {}
-    for lo, hi in bins:
-        match = [med / lf for a, b, n, med, q1, q3, lf in found
-                 if np.isclose(a / p.r, lo) and np.isclose(b / p.r, hi) and lf > 0]
-        ratio[(lo, hi)] = match[0] if match else np.nan
+    ratio = {k: v[1] for k, v in
+             bin_ratios(force_bins([run], law, force_window), bins, p.r).items()}
     P = wall_pressure(run)
     at = {}
     for s0 in phi_str_points:

@@ -456,9 +456,10 @@ def force_check(runs, law):
             continue
         for t in dumps.values():
             npairs += len(t["delta_agg"])
+        walls = walls_mean(forces)
         for k in range(len(forces["step"])):
             rows.append((forces["phi"][k] / p.phi_agg, forces["sigma_zz"][k],
-                         walls_mean(forces)[k],
+                         walls[k],
                          forces["contacts"][k], forces["outside_pairs"][k],
                          1.0 - 2.0 * law.r_agg / forces["L_z"][k]))
     bins = force_bins(runs, law)

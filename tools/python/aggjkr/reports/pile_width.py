@@ -21,7 +21,7 @@ from scipy import stats
 
 from ..analysis.pile import mean_pressure, squeeze_tau, walls_mean
 from ..analysis.pile_model import (FORCE_RATIO_BINS, PHI_STR_POINTS, STAGE2_WINDOW, ForceLaw,
-                                   force_bins, run_numbers)
+                                   bin_ratios, force_bins, run_numbers)
 from ..analysis.single import mean_sd
 from ..io.pile_run import PileRun
 from ..io.readers import FormatError
@@ -73,11 +73,7 @@ def states_table(run, law, from_phi_str=STAGE2_WINDOW[0]):
         if s < from_phi_str:
             continue
         found = force_bins([run], law, (s * (1 - 1e-9), s * (1 + 1e-9)))
-        out.append((float(s), {(lo, hi): next(((n, med / lf) for a, b, n, med, q1, q3, lf in found
-                                               if np.isclose(a / law.params.r, lo)
-                                               and np.isclose(b / law.params.r, hi) and lf > 0),
-                                              (0, np.nan))
-                               for lo, hi in FORCE_RATIO_BINS}))
+        out.append((float(s), bin_ratios(found, FORCE_RATIO_BINS, law.params.r)))
     return out
 
 
